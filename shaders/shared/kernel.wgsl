@@ -1,0 +1,28 @@
+// The seed's cubic spline (M4), support 2h, normalised in 3D by 1/(pi h^3).
+#import params
+
+fn kernel_w(r: f32) -> f32 {
+    let q = r * params.sph.w;
+    if (q < 1.0) {
+        return params.sph.z * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    }
+    if (q < 2.0) {
+        let t = 2.0 - q;
+        return params.sph.z * 0.25 * t * t * t;
+    }
+    return 0.0;
+}
+
+// dW/dr (1/m^4); negative inside the support.
+fn kernel_dw(r: f32) -> f32 {
+    let q = r * params.sph.w;
+    let s = params.sph.z * params.sph.w;
+    if (q < 1.0) {
+        return s * (-3.0 * q + 2.25 * q * q);
+    }
+    if (q < 2.0) {
+        let t = 2.0 - q;
+        return -0.75 * s * t * t;
+    }
+    return 0.0;
+}

@@ -1,0 +1,55 @@
+//! The library's error type. Case errors name the key path and the reason, and the line where
+//! the file gives one.
+
+use std::fmt;
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    /// A case file value is missing, malformed or out of range.
+    #[error("{}", fmt_invalid(key, reason, line))]
+    Invalid {
+        key: String,
+        reason: String,
+        /// (file, 1-based line)
+        line: Option<(String, usize)>,
+    },
+    #[error("{path}: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("GPU: {0}")]
+    Gpu(String),
+    /// The simulation went numerically wrong.
+    #[error("numerical failure: {0}")]
+    Numerical(String),
+    #[error("{0}")]
+    Other(String),
+}
+
+fn fmt_invalid(key: &str, reason: &str, line: &Option<(String, usize)>) -> String {
+    match line {
+        Some((file, l)) => format!("{file}:{l}: {key}: {reason}"),
+        None => format!("{key}: {reason}"),
+    }
+}
+
+impl Error {
+    pub fn invalid(key: impl Into<String>, reason: impl fmt::Display) -> Error {
+        Error::Invalid {
+            key: key.into(),
+            reason: reason.to_string(),
+            line: None,
+        }
+    }
+
+    /// Exit status for the CLI: 2 for bad input, 1 otherwise.
+    pub fn exit_code(&self) -> i32 {
+        match self {
+            Error::Invalid { .. } => 2,
+            _ => 1,
+        }
+    }
+}
+
+pub type Result<T> = std::result::Result<T, Error>;

@@ -1,0 +1,202 @@
+//! Adapter choice and device creation.
+//!
+//! Order of preference: a discrete GPU, then an integrated one, then anything else, with a
+//! software adapter (lavapipe, llvmpipe) last. Within one device type Vulkan, Metal and DX12 come
+//! before GL. `--adapter SUBSTRING` or `EBWELD_ADAPTER` picks by name instead.
+
+use super::Kernel;
+use crate::error::{Error, Result};
+use std::cell::RefCell;
+use std::collections::HashMap;
+use std::rc::Rc;
+
+/// The environment variable that selects an adapter by a substring of its name.
+pub const ADAPTER_ENV: &str = "EBWELD_ADAPTER";
+
+/// One wgpu device with what the rest of the program needs to know about it.
+pub struct Gpu {
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+    pub info: wgpu::AdapterInfo,
+    pub limits: wgpu::Limits,
+    /// Timestamp queries at pass boundaries are available.
+    pub timestamps: bool,
+    kernels: RefCell<HashMap<String, Rc<Kernel>>>,
+}
+
+/// What `ebweld info` prints for one adapter.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct AdapterSummary {
+    pub name: String,
+    pub backend: String,
+    pub device_type: String,
+    pub driver: String,
+    pub driver_info: String,
+    pub max_buffer_size: u64,
+    pub max_storage_buffer_binding_size: u64,
+    pub max_compute_workgroup_size: [u32; 3],
+    pub max_compute_invocations_per_workgroup: u32,
+    pub max_compute_workgroups_per_dimension: u32,
+    pub max_compute_workgroup_storage_size: u32,
+    pub max_storage_buffers_per_shader_stage: u32,
+    pub timestamp_query: bool,
+}
+
+fn instance() -> wgpu::Instance {
+    // Silence lavapipe's harmless complaint about a missing runtime directory.
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        let dir = std::env::temp_dir().join("ebweld-xdg");
+        let _ = std::fs::create_dir_all(&dir);
+        // SAFETY: set before any other thread of ours exists that could read the environment.
+        unsafe { std::env::set_var("XDG_RUNTIME_DIR", dir) };
+    }
+    let mut desc = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+    if std::env::var_os("WGPU_BACKEND").is_none() {
+        desc.backends = wgpu::Backends::PRIMARY | wgpu::Backends::GL;
+    }
+    wgpu::Instance::new(desc)
+}
+
+fn type_rank(t: wgpu::DeviceType) -> u32 {
+    match t {
+        wgpu::DeviceType::DiscreteGpu => 0,
+        wgpu::DeviceType::IntegratedGpu => 1,
+        wgpu::DeviceType::VirtualGpu => 2,
+        wgpu::DeviceType::Other => 3,
+        wgpu::DeviceType::Cpu => 4,
+    }
+}
+
+fn backend_rank(b: wgpu::Backend) -> u32 {
+    match b {
+        wgpu::Backend::Vulkan | wgpu::Backend::Metal | wgpu::Backend::Dx12 => 0,
+        _ => 1,
+    }
+}
+
+fn all_adapters() -> Vec<wgpu::Adapter> {
+    let inst = instance();
+    let mut adapters = pollster::block_on(inst.enumerate_adapters(wgpu::Backends::all()));
+    adapters.sort_by_key(|a| {
+        let i = a.get_info();
+        (type_rank(i.device_type), backend_rank(i.backend))
+    });
+    adapters
+}
+
+/// Every adapter wgpu can see, best first.
+pub fn list_adapters() -> Vec<AdapterSummary> {
+    all_adapters().iter().map(summarize).collect()
+}
+
+fn summarize(a: &wgpu::Adapter) -> AdapterSummary {
+    let i = a.get_info();
+    let l = a.limits();
+    AdapterSummary {
+        name: i.name.clone(),
+        backend: format!("{:?}", i.backend),
+        device_type: format!("{:?}", i.device_type),
+        driver: i.driver.clone(),
+        driver_info: i.driver_info.clone(),
+        max_buffer_size: l.max_buffer_size,
+        max_storage_buffer_binding_size: l.max_storage_buffer_binding_size,
+        max_compute_workgroup_size: [
+            l.max_compute_workgroup_size_x,
+            l.max_compute_workgroup_size_y,
+            l.max_compute_workgroup_size_z,
+        ],
+        max_compute_invocations_per_workgroup: l.max_compute_invocations_per_workgroup,
+        max_compute_workgroups_per_dimension: l.max_compute_workgroups_per_dimension,
+        max_compute_workgroup_storage_size: l.max_compute_workgroup_storage_size,
+        max_storage_buffers_per_shader_stage: l.max_storage_buffers_per_shader_stage,
+        timestamp_query: a.features().contains(wgpu::Features::TIMESTAMP_QUERY),
+    }
+}
+
+const NO_ADAPTER_HELP: &str = "no GPU adapter found. ebweld needs a Vulkan, Metal, DX12 or GL \
+driver; without a GPU, install the software Vulkan driver lavapipe (Debian/Ubuntu: `sudo apt-get \
+install mesa-vulkan-drivers`, Fedora: `mesa-vulkan-drivers`, Arch: `vulkan-swrast`)";
+
+impl Gpu {
+    /// Opens the adapter named by `wanted` (a case-insensitive substring of the adapter name),
+    /// else by `EBWELD_ADAPTER`, else the best one.
+    pub fn open(wanted: Option<&str>) -> Result<Gpu> {
+        let env = std::env::var(ADAPTER_ENV).ok().filter(|s| !s.is_empty());
+        let wanted = wanted.map(str::to_owned).or(env);
+        let adapters = all_adapters();
+        if adapters.is_empty() {
+            return Err(Error::Gpu(NO_ADAPTER_HELP.into()));
+        }
+        let adapter = match &wanted {
+            Some(w) => {
+                let lw = w.to_lowercase();
+                adapters
+                    .into_iter()
+                    .find(|a| a.get_info().name.to_lowercase().contains(&lw))
+                    .ok_or_else(|| {
+                        let names: Vec<String> =
+                            list_adapters().into_iter().map(|s| s.name).collect();
+                        Error::Gpu(format!(
+                            "no adapter whose name contains {w:?}; available: {}",
+                            names.join(", ")
+                        ))
+                    })?
+            }
+            None => adapters.into_iter().next().unwrap(),
+        };
+        Self::from_adapter(adapter)
+    }
+
+    fn from_adapter(adapter: wgpu::Adapter) -> Result<Gpu> {
+        let info = adapter.get_info();
+        // Ask for the adapter's own limits: a real GPU gets its large buffers.
+        let limits = adapter.limits();
+        let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
+        let mut features = wgpu::Features::empty();
+        if timestamps {
+            features |= wgpu::Features::TIMESTAMP_QUERY;
+        }
+        let desc = wgpu::DeviceDescriptor {
+            label: Some("ebweld"),
+            required_features: features,
+            required_limits: limits.clone(),
+            experimental_features: wgpu::ExperimentalFeatures::disabled(),
+            memory_hints: wgpu::MemoryHints::Performance,
+            trace: wgpu::Trace::Off,
+        };
+        let (device, queue) = pollster::block_on(adapter.request_device(&desc))
+            .map_err(|e| Error::Gpu(format!("could not open {}: {e}", info.name)))?;
+        Ok(Gpu {
+            device,
+            queue,
+            info,
+            limits,
+            timestamps,
+            kernels: RefCell::default(),
+        })
+    }
+
+    /// "name (backend, type)" for reports.
+    pub fn describe(&self) -> String {
+        format!(
+            "{} ({:?}, {:?})",
+            self.info.name, self.info.backend, self.info.device_type
+        )
+    }
+
+    /// The kernel of `stage` with `constants` for its overrides, compiled on first use.
+    pub fn kernel(&self, stage: &str, constants: &[(&str, f64)]) -> Rc<Kernel> {
+        let key = format!("{stage}{constants:?}");
+        if let Some(k) = self.kernels.borrow().get(&key) {
+            return k.clone();
+        }
+        let k = Rc::new(Kernel::new(self, stage, constants));
+        self.kernels.borrow_mut().insert(key, k.clone());
+        k
+    }
+
+    /// Waits until all submitted work is done.
+    pub fn wait(&self) {
+        let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
+    }
+}

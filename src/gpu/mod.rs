@@ -1,0 +1,13 @@
+//! The GPU runtime: device, kernels, buffers, recording and timing.
+
+pub mod buffer;
+pub mod context;
+pub mod dispatch;
+pub mod kernel;
+pub mod recorder;
+pub mod scan;
+pub mod shaders;
+
+pub use context::Gpu;
+pub use kernel::{Bindings, Kernel, Res};
+pub use recorder::{Profile, Recorder, Timer};

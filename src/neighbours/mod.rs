@@ -1,0 +1,64 @@
+//! GPU neighbour search: a counting sort of the particles into a uniform cell grid (their arrays
+//! reordered into cell order), then neighbour lists in CSR form built from the grid.
+
+mod grid;
+pub mod list;
+mod sort;
+
+pub use grid::Grid;
+pub use list::{Chunk, NeighbourList};
+pub use sort::CellSort;
+
+use crate::gpu::{buffer, Gpu, Recorder, Timer};
+use crate::params::Params;
+
+/// The cell sort and the neighbour list of one particle set, wired together.
+pub struct Neighbours {
+    pub grid: Grid,
+    pub params: Params,
+    pub params_buf: wgpu::Buffer,
+    pub sort: CellSort,
+    pub list: NeighbourList,
+}
+
+impl Neighbours {
+    /// `pos` holds positions (xyz relative to the domain minimum, w free); `arrays` are the
+    /// particle arrays (buffer, 32-bit words per particle) to keep in cell order, `pos` included.
+    pub fn new(
+        gpu: &Gpu,
+        grid: Grid,
+        h: f64,
+        n: u32,
+        pos: &wgpu::Buffer,
+        arrays: &[(&wgpu::Buffer, u32)],
+    ) -> Neighbours {
+        let params = Params::new(n, &grid, h);
+        let params_buf = buffer::uniform(gpu, "params", &params);
+        let sort = CellSort::new(gpu, &params_buf, n, grid.cells(), pos, arrays);
+        let expected = expected_neighbours(&grid, h);
+        let list = NeighbourList::new(gpu, &params_buf, n, pos, &sort.cell_start, expected);
+        Neighbours {
+            grid,
+            params,
+            params_buf,
+            sort,
+            list,
+        }
+    }
+
+    /// Sorts the particles into cells and rebuilds the neighbour lists.
+    pub fn rebuild(&mut self, gpu: &Gpu, timer: Option<&Timer>) {
+        let mut rec = Recorder::new(gpu, timer);
+        self.sort.record(&mut rec);
+        rec.submit();
+        self.list.build(gpu, timer);
+    }
+}
+
+/// Neighbours a particle in a full lattice of spacing h / 1.3 would have, with some margin: the
+/// first guess at the list's size.
+fn expected_neighbours(grid: &Grid, h: f64) -> u32 {
+    let dx = h / 1.3;
+    let r = grid.radius / dx;
+    (4.2 * r * r * r * 1.1) as u32 + 8
+}

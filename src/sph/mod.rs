@@ -1,0 +1,4 @@
+//! SPH sums over neighbour lists.
+
+pub mod density;
+pub mod kernel;
