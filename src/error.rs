@@ -13,6 +13,9 @@ pub enum Error {
         /// (file, 1-based line)
         line: Option<(String, usize)>,
     },
+    /// Several case errors, reported together.
+    #[error("{}", .0.iter().map(|e| e.to_string()).collect::<Vec<_>>().join("\n"))]
+    Many(Vec<Error>),
     #[error("{path}: {source}")]
     Io {
         path: String,
@@ -46,7 +49,7 @@ impl Error {
     /// Exit status for the CLI: 2 for bad input, 1 otherwise.
     pub fn exit_code(&self) -> i32 {
         match self {
-            Error::Invalid { .. } => 2,
+            Error::Invalid { .. } | Error::Many(_) => 2,
             _ => 1,
         }
     }

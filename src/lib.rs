@@ -1,9 +1,13 @@
 //! ebweld: electron beam welding simulated with Smoothed Particle Hydrodynamics on the GPU.
 
+pub mod bench;
+pub mod case;
 pub mod error;
+pub mod estimate;
 pub mod gpu;
 pub mod neighbours;
 pub mod params;
+pub mod particles;
 pub mod sph;
 
 pub use error::{Error, Result};

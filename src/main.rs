@@ -1,4 +1,210 @@
-fn main() {
-    let gpu = ebweld::gpu::Gpu::open(None).unwrap();
-    println!("{}", gpu.describe());
+//! The ebweld command line.
+
+use clap::{Parser, Subcommand};
+use ebweld::{case, estimate, gpu::Gpu, Error};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "ebweld", version, about = "Electron beam welding simulated with SPH on the GPU")]
+struct Cli {
+    /// Pick the GPU adapter whose name contains this (also: EBWELD_ADAPTER)
+    #[arg(long, global = true)]
+    adapter: Option<String>,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List every GPU adapter wgpu can see
+    Info {
+        /// Print JSON instead of text
+        #[arg(long)]
+        json: bool,
+    },
+    /// Validate a case file and print what it resolves to, without running it
+    Check { case: String },
+    /// Benchmark the GPU kernels on this adapter
+    Bench {
+        /// Also write the numbers as JSON
+        #[arg(long)]
+        json: Option<String>,
+        /// Particle counts (default: 1e5 and 1e6, and 1e7 where the adapter allows)
+        #[arg(long, value_delimiter = ',')]
+        sizes: Option<Vec<u64>>,
+    },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::from(e.exit_code() as u8)
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), Error> {
+    match cli.command {
+        Command::Info { json } => info(json),
+        Command::Check { case } => check(&case),
+        Command::Bench { json, sizes } => bench(cli.adapter.as_deref(), json, sizes),
+    }
+}
+
+fn info(json: bool) -> Result<(), Error> {
+    let list = ebweld::gpu::context::list_adapters();
+    if json {
+        println!("{}", serde_json::to_string_pretty(&list).unwrap());
+        return Ok(());
+    }
+    if list.is_empty() {
+        return Err(Gpu::open(None).err().unwrap());
+    }
+    for (i, a) in list.iter().enumerate() {
+        println!("adapter {i}{}: {}", if i == 0 { " (default)" } else { "" }, a.name);
+        println!("  backend:                  {}", a.backend);
+        println!("  device type:              {}", a.device_type);
+        println!("  driver:                   {} {}", a.driver, a.driver_info);
+        println!("  max buffer size:          {} MiB", a.max_buffer_size >> 20);
+        println!(
+            "  max storage binding size: {} MiB",
+            a.max_storage_buffer_binding_size >> 20
+        );
+        println!(
+            "  workgroup size limits:    {:?}, {} invocations, {} per dimension, {} B shared",
+            a.max_compute_workgroup_size,
+            a.max_compute_invocations_per_workgroup,
+            a.max_compute_workgroups_per_dimension,
+            a.max_compute_workgroup_storage_size
+        );
+        println!("  storage buffers / stage:  {}", a.max_storage_buffers_per_shader_stage);
+        println!("  timestamp queries:        {}", a.timestamp_query);
+    }
+    Ok(())
+}
+
+fn check(path: &str) -> Result<(), Error> {
+    let c = case::load(path)?;
+    println!("{path}: valid");
+    if let Some(t) = &c.spec.title {
+        println!("  title: {t}");
+    }
+    let l = c.domain_length();
+    println!(
+        "  domain: {:.4} x {:.4} x {:.4} mm, periodic: {}",
+        l[0] * 1e3,
+        l[1] * 1e3,
+        l[2] * 1e3,
+        if c.spec.domain.periodic.is_empty() {
+            "none".to_owned()
+        } else {
+            c.spec.domain.periodic.join(", ")
+        }
+    );
+    println!(
+        "  dx = {:.4} mm, h = {:.4} mm ({} x dx)",
+        c.dx() * 1e3,
+        c.h * 1e3,
+        c.spec.numerics.h_over_dx
+    );
+    for b in &c.bodies {
+        let mut extra = String::new();
+        if let Some(t) = b.fixed_temperature {
+            extra += &format!(", held at {t} K");
+        }
+        if b.rigid {
+            extra += ", rigid";
+        }
+        println!(
+            "  {}: {} particles ({} x {} x {}), {}, {} K{}",
+            b.name,
+            b.particles(),
+            b.counts[0],
+            b.counts[1],
+            b.counts[2],
+            c.materials[b.material].name,
+            b.initial_temperature,
+            extra
+        );
+        let dev = b
+            .spacing
+            .iter()
+            .map(|s| (s / c.dx() - 1.0).abs())
+            .fold(0.0, f64::max);
+        if dev > 0.01 {
+            println!(
+                "    lattice spacing {:.4?} mm differs from dx by {:.1}% to fit the body",
+                b.spacing.map(|s| s * 1e3),
+                dev * 100.0
+            );
+        }
+    }
+    println!("  particles: {}", c.particles());
+    println!(
+        "  GPU memory estimate: {:.1} MiB",
+        estimate::gpu_memory_bytes(&c) as f64 / (1u64 << 20) as f64
+    );
+    let p = &c.spec.physics;
+    println!(
+        "  physics: conduction {}, flow {}, gravity {}, vapour {:?}",
+        p.conduction, p.flow, c.gravity, p.vapour
+    );
+    if p.conduction {
+        let dt = estimate::heat_dt(&c);
+        println!(
+            "  heat step: {:.4e} s, {} steps to {} s",
+            dt,
+            (c.spec.numerics.end_time / dt).ceil(),
+            c.spec.numerics.end_time
+        );
+    }
+    if p.flow {
+        let dt = estimate::flow_dt(&c);
+        println!(
+            "  flow step at rest: {:.4e} s (sound speed {:.3} m/s, Courant {}), ~{} steps",
+            dt,
+            estimate::sound_speed(&c),
+            c.spec.numerics.courant,
+            (c.spec.numerics.end_time / dt).ceil()
+        );
+    }
+    if let Some(b) = c.beam() {
+        println!(
+            "  beam: {} W x {} absorbed, {} mm/s, spot radius {} mm, depth {} mm",
+            b.power,
+            b.efficiency,
+            b.speed * 1e3,
+            b.spot_radius * 1e3,
+            b.depth * 1e3
+        );
+    }
+    Ok(())
+}
+
+fn bench(adapter: Option<&str>, json: Option<String>, sizes: Option<Vec<u64>>) -> Result<(), Error> {
+    let gpu = Gpu::open(adapter)?;
+    let sizes = sizes.unwrap_or_else(|| {
+        let mut s = vec![100_000, 1_000_000];
+        if gpu.info.device_type != wgpu::DeviceType::Cpu
+            && gpu.limits.max_buffer_size >= 4 << 30
+        {
+            s.push(10_000_000);
+        }
+        s
+    });
+    let mut report = ebweld::bench::Report {
+        adapter: gpu.describe(),
+        rows: Vec::new(),
+    };
+    let progress = |s: &str| eprintln!("bench: {s}");
+    ebweld::bench::neighbours(&gpu, &sizes, &mut report, &progress);
+    print!("{}", report.table());
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&report).unwrap();
+        std::fs::write(&path, text).map_err(|e| Error::Io { path, source: e })?;
+    }
+    Ok(())
 }

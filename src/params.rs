@@ -58,3 +58,16 @@ impl Params {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn layout_matches_wgsl() {
+        crate::assert_wgsl_layout!(
+            super::Params,
+            "density_list",
+            "Params",
+            [counts, dims, periodic, length, inv_cell, sph]
+        );
+    }
+}

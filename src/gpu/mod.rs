@@ -4,6 +4,7 @@ pub mod buffer;
 pub mod context;
 pub mod dispatch;
 pub mod kernel;
+pub mod layout;
 pub mod recorder;
 pub mod scan;
 pub mod shaders;

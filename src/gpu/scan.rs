@@ -20,10 +20,12 @@ impl ScanKernels {
 }
 
 #[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
+#[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
 struct ScanParams {
     n: u32,
-    _pad: [u32; 3],
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 struct Level {
@@ -50,7 +52,7 @@ impl Scan {
                 "scan params",
                 &ScanParams {
                     n: len,
-                    _pad: [0; 3],
+                    ..Default::default()
                 },
             );
             let sums = buffer::storage_zeroed(gpu, "scan block sums", blocks as u64 * 4);
@@ -89,5 +91,13 @@ impl Scan {
                 rec.dispatch(&k.add, add, l.n);
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn layout_matches_wgsl() {
+        crate::assert_wgsl_layout!(super::ScanParams, "scan_blocks", "ScanParams", [n]);
     }
 }

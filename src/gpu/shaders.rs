@@ -67,3 +67,19 @@ pub fn stages() -> impl Iterator<Item = &'static str> {
         .map(|(n, _)| *n)
         .filter(|n| !n.starts_with("shared/"))
 }
+
+#[cfg(test)]
+mod tests {
+    /// Every stage composes, parses and validates (naga), without a device.
+    #[test]
+    fn every_shader_validates() {
+        let mut n = 0;
+        for stage in super::stages() {
+            if let Err(e) = super::super::kernel::parse_and_validate(stage) {
+                panic!("{stage}: {e}");
+            }
+            n += 1;
+        }
+        println!("{n} shaders valid");
+    }
+}

@@ -33,6 +33,8 @@ pub struct NeighbourList {
     pub generation: u64,
     /// Entries in the list after the last build.
     pub entries: u64,
+    /// Most entries one binding may hold: the adapter's limit, or less to test chunking.
+    pub binding_limit: u64,
     scan_kernels: ScanKernels,
     scan: Scan,
     count: Rc<Kernel>,
@@ -144,6 +146,7 @@ impl NeighbourList {
             chunks: Vec::new(),
             generation: 0,
             entries: 0,
+            binding_limit: max_binding_entries(gpu),
             scan_kernels,
             scan,
             count,
@@ -205,7 +208,7 @@ impl NeighbourList {
     /// Splits the particles into chunks whose entries fit one binding. A single chunk binds the
     /// whole capacity, so it stays valid from build to build; new chunks bump `generation`.
     fn split_chunks(&mut self, gpu: &Gpu, total: u64) {
-        let max = max_binding_entries(gpu);
+        let max = self.binding_limit.min(max_binding_entries(gpu));
         let mut want: Vec<(u32, u32, u64, u64)> = Vec::new();
         if total <= max {
             want.push((0, self.n, 0, self.capacity.min(max)));
@@ -275,5 +278,13 @@ impl NeighbourList {
     /// Capacity of the list in entries (per-pair arrays must be at least this long).
     pub fn capacity(&self) -> u64 {
         self.capacity
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn layout_matches_wgsl() {
+        crate::assert_wgsl_layout!(super::ChunkParams, "density_list", "Chunk", [first, count, base]);
     }
 }

@@ -1,0 +1,66 @@
+//! Case files: parsing, validation, and the resolved [`Case`] the solver runs.
+
+pub mod locate;
+pub mod material;
+pub mod spec;
+mod validate;
+
+pub use material::Material;
+pub use spec::CaseFile;
+pub use validate::{Body, Case};
+
+use crate::error::{Error, Result};
+
+/// Reads and validates a case file.
+pub fn load(path: &str) -> Result<Case> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
+        path: path.to_owned(),
+        source: e,
+    })?;
+    from_str(&text, path)
+}
+
+/// Parses and validates case text; `file` names it in messages.
+pub fn from_str(text: &str, file: &str) -> Result<Case> {
+    let spec = parse(text, file)?;
+    validate::resolve(spec, text, file)
+}
+
+/// Parses case text into the file's structure (types and unknown keys checked, values not).
+pub fn parse(text: &str, file: &str) -> Result<CaseFile> {
+    let de = toml::Deserializer::parse(text).map_err(|e| toml_error(&e, "", text, file))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        toml_error(e.inner(), &path, text, file)
+    })
+}
+
+fn toml_error(e: &toml::de::Error, path: &str, text: &str, file: &str) -> Error {
+    let line = e
+        .span()
+        .map(|s| locate::line_of_offset(text, s.start))
+        .or_else(|| locate::line_of(text, path));
+    let mut key = if path.is_empty() || path == "." {
+        "case".to_owned()
+    } else {
+        path.to_owned()
+    };
+    let mut reason = e.message().trim().to_owned();
+    // serde names a missing field in the message; put it in the key path instead.
+    if let Some(f) = reason
+        .strip_prefix("missing field `")
+        .and_then(|r| r.strip_suffix('`'))
+    {
+        key = if key == "case" {
+            f.to_owned()
+        } else {
+            format!("{key}.{f}")
+        };
+        reason = "missing: this key is required".to_owned();
+    }
+    Error::Invalid {
+        key,
+        reason,
+        line: line.map(|l| (file.to_owned(), l)),
+    }
+}

@@ -1,0 +1,331 @@
+//! The case file as written: TOML, parsed by serde, unknown keys refused. Units are SI and stated
+//! on every field; `cases/README.md` documents the same keys.
+
+use super::material::Row;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CaseFile {
+    /// free text shown in reports
+    #[serde(default)]
+    pub title: Option<String>,
+    pub domain: Domain,
+    #[serde(default)]
+    pub materials: BTreeMap<String, MaterialSpec>,
+    #[serde(rename = "body")]
+    pub bodies: Vec<BodySpec>,
+    #[serde(default)]
+    pub beam: Option<Beam>,
+    #[serde(default)]
+    pub physics: Physics,
+    pub numerics: Numerics,
+    #[serde(default)]
+    pub flow: Flow,
+    #[serde(default)]
+    pub output: Output,
+    #[serde(default, rename = "probe")]
+    pub probes: Vec<Probe>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Domain {
+    /// minimum corner (m)
+    pub min: [f64; 3],
+    /// maximum corner (m)
+    pub max: [f64; 3],
+    /// periodic axes: any of "x", "y", "z"
+    #[serde(default)]
+    pub periodic: Vec<String>,
+}
+
+/// A material. With `base`, every other key is optional and overrides the base's value.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialSpec {
+    /// a built-in material to start from ("iron")
+    pub base: Option<String>,
+    /// kg/m^3
+    pub solid_density: Option<f64>,
+    /// rows { T (K), cp (J/(kg K)), conductivity (W/(m K)) }, strictly increasing in T
+    pub solid: Option<Vec<Row>>,
+    /// J/(kg K)
+    pub liquid_cp: Option<f64>,
+    /// W/(m K)
+    pub liquid_conductivity: Option<f64>,
+    /// density at the melting point (kg/m^3)
+    pub liquid_density: Option<f64>,
+    /// A (kg/(m^3 K)): rho_liquid(T) = liquid_density - A (T - T_m)
+    pub liquid_density_slope: Option<f64>,
+    /// K
+    pub melting_temperature: Option<f64>,
+    /// J/kg
+    pub latent_heat_fusion: Option<f64>,
+    /// K
+    pub boiling_temperature: Option<f64>,
+    /// J/kg
+    pub latent_heat_vaporisation: Option<f64>,
+    /// J/(kg K)
+    pub gas_cp: Option<f64>,
+    /// W/(m K)
+    pub gas_conductivity: Option<f64>,
+    /// kg/mol
+    pub molar_mass: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BodySpec {
+    #[serde(default)]
+    pub name: Option<String>,
+    /// minimum corner (m)
+    pub min: [f64; 3],
+    /// maximum corner (m)
+    pub max: [f64; 3],
+    pub material: String,
+    /// K
+    pub initial_temperature: f64,
+    /// K; the body's particles are held at this temperature (a Dirichlet boundary)
+    #[serde(default)]
+    pub fixed_temperature: Option<f64>,
+    /// never moves or melts, whatever its temperature (tank walls)
+    #[serde(default)]
+    pub rigid: bool,
+    /// initial velocity of a liquid body (m/s)
+    #[serde(default)]
+    pub velocity: Option<[f64; 3]>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Beam {
+    /// beam power (W)
+    pub power: f64,
+    /// absorbed fraction of the power (0, 1]
+    #[serde(default = "one")]
+    pub efficiency: f64,
+    /// travel speed along +x (m/s)
+    pub speed: f64,
+    /// spot radius R at the surface (m)
+    pub spot_radius: f64,
+    /// absorption depth L: the cone's apex lies L below the surface (m)
+    pub depth: f64,
+    /// (x, y) of the beam axis at t = 0 (m)
+    pub start: [f64; 2],
+    /// the beam switches off when its axis passes this x (m)
+    #[serde(default)]
+    pub stop_x: Option<f64>,
+    /// the beam switches off at this time (s)
+    #[serde(default)]
+    pub stop_time: Option<f64>,
+    /// z of the surface the cone hangs from (m); default: the top of the highest body
+    #[serde(default)]
+    pub surface_z: Option<f64>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Vapour {
+    /// evaporated particles leave; their mass and energy are booked
+    Remove,
+    /// evaporated particles stay as ideal-gas SPH particles
+    Gas,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Physics {
+    #[serde(default = "yes")]
+    pub conduction: bool,
+    #[serde(default)]
+    pub flow: bool,
+    /// g = 9.81 m/s^2 along -z; default on when flow is
+    #[serde(default)]
+    pub gravity: Option<bool>,
+    #[serde(default = "remove")]
+    pub vapour: Vapour,
+}
+
+fn yes() -> bool {
+    true
+}
+fn remove() -> Vapour {
+    Vapour::Remove
+}
+
+impl Default for Physics {
+    fn default() -> Self {
+        Physics {
+            conduction: true,
+            flow: false,
+            gravity: None,
+            vapour: Vapour::Remove,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HeatSolver {
+    /// Jacobi-preconditioned conjugate gradients
+    Cg,
+    /// Jacobi iteration
+    Jacobi,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Numerics {
+    /// particle spacing (m)
+    pub dx: f64,
+    /// smoothing length over spacing, in [1, 2.5]
+    #[serde(default = "default_h_over_dx")]
+    pub h_over_dx: f64,
+    /// Courant number K of the flow step
+    #[serde(default = "default_courant")]
+    pub courant: f64,
+    /// simulated time (s)
+    pub end_time: f64,
+    #[serde(default = "default_solver")]
+    pub heat_solver: HeatSolver,
+    /// relative residual at which the linear heat solve stops
+    #[serde(default = "default_tolerance")]
+    pub tolerance: f64,
+    /// iteration cap of one linear heat solve
+    #[serde(default = "default_max_iterations")]
+    pub max_iterations: u32,
+    /// a fixed heat step (s); default from `diffusion_number` and `beam_step_fraction`
+    #[serde(default)]
+    pub heat_dt: Option<f64>,
+    /// heat step limit as a multiple of dx^2 / (largest diffusivity)
+    #[serde(default = "default_diffusion_number")]
+    pub diffusion_number: f64,
+    /// heat step limit: the beam moves at most this fraction of its spot radius per step
+    #[serde(default = "default_beam_step_fraction")]
+    pub beam_step_fraction: f64,
+    /// nonlinear (Picard) passes per heat step, at most
+    #[serde(default = "default_passes")]
+    pub nonlinear_passes: u32,
+}
+
+fn default_h_over_dx() -> f64 {
+    1.3
+}
+fn default_courant() -> f64 {
+    0.25
+}
+fn default_solver() -> HeatSolver {
+    HeatSolver::Cg
+}
+fn default_tolerance() -> f64 {
+    1e-6
+}
+fn default_max_iterations() -> u32 {
+    500
+}
+fn default_diffusion_number() -> f64 {
+    2.0
+}
+fn default_beam_step_fraction() -> f64 {
+    0.25
+}
+fn default_passes() -> u32 {
+    4
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum DensityMethod {
+    /// d rho/dt = sum_j m_j (u_i - u_j) . grad W_ij
+    Continuity,
+    /// rho_i = sum_j m_j W_ij
+    Summation,
+}
+
+/// Melt-flow numerics (used when `physics.flow`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Flow {
+    #[serde(default = "default_density")]
+    pub density: DensityMethod,
+    /// fastest flow expected (m/s); the artificial sound speed is 10 times it
+    #[serde(default)]
+    pub expected_velocity: Option<f64>,
+    /// artificial sound speed (m/s); overrides `expected_velocity`
+    #[serde(default)]
+    pub sound_speed: Option<f64>,
+    /// neighbour-list skin as a fraction of h
+    #[serde(default = "default_skin")]
+    pub skin: f64,
+    /// heat steps every this many flow steps at most (multi-rate; 1 = every step)
+    #[serde(default = "default_heat_every")]
+    pub heat_every: u32,
+}
+
+fn default_density() -> DensityMethod {
+    DensityMethod::Continuity
+}
+fn default_skin() -> f64 {
+    0.25
+}
+fn default_heat_every() -> u32 {
+    1
+}
+
+impl Default for Flow {
+    fn default() -> Self {
+        Flow {
+            density: default_density(),
+            expected_velocity: None,
+            sound_speed: None,
+            skin: default_skin(),
+            heat_every: default_heat_every(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// simulated time between outputs (s); default: end_time / 10
+    #[serde(default)]
+    pub interval: Option<f64>,
+    /// PNG slices of temperature and phase
+    #[serde(default = "yes")]
+    pub slices: bool,
+    /// VTK particle files (.vtu)
+    #[serde(default)]
+    pub vtk: bool,
+    /// width of the PNG slices (pixels)
+    #[serde(default = "default_width")]
+    pub image_width: u32,
+}
+
+fn default_width() -> u32 {
+    800
+}
+
+impl Default for Output {
+    fn default() -> Self {
+        Output {
+            interval: None,
+            slices: true,
+            vtk: false,
+            image_width: default_width(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Probe {
+    pub name: String,
+    /// (m)
+    pub position: [f64; 3],
+}

@@ -1,0 +1,525 @@
+//! Validation of a parsed case and its resolution into what the solver runs. Every rule names
+//! the key path it checks; all violations are reported together.
+
+use super::locate;
+use super::material::{self, Material};
+use super::spec::{self, CaseFile};
+use crate::error::{Error, Result};
+use serde::Serialize;
+
+/// A body resolved: material by index, lattice counts and spacing fixed.
+#[derive(Debug, Clone, Serialize)]
+pub struct Body {
+    pub name: String,
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+    pub material: usize,
+    pub initial_temperature: f64,
+    pub fixed_temperature: Option<f64>,
+    pub rigid: bool,
+    pub velocity: [f64; 3],
+    /// particles along each axis
+    pub counts: [u32; 3],
+    /// lattice spacing along each axis (m): the extent over the count, within 0.5 dx of dx
+    pub spacing: [f64; 3],
+}
+
+impl Body {
+    pub fn particles(&self) -> u64 {
+        self.counts.iter().map(|&c| c as u64).product()
+    }
+    pub fn thickness(&self) -> f64 {
+        self.max[2] - self.min[2]
+    }
+}
+
+/// A validated case.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// where it was read from
+    pub file: String,
+    /// the file as written
+    pub spec: CaseFile,
+    pub domain_min: [f64; 3],
+    pub domain_max: [f64; 3],
+    pub periodic: [bool; 3],
+    pub materials: Vec<Material>,
+    pub bodies: Vec<Body>,
+    /// smoothing length (m)
+    pub h: f64,
+    /// gravity on (resolved default)
+    pub gravity: bool,
+}
+
+impl Case {
+    pub fn dx(&self) -> f64 {
+        self.spec.numerics.dx
+    }
+    pub fn particles(&self) -> u64 {
+        self.bodies.iter().map(Body::particles).sum()
+    }
+    pub fn domain_length(&self) -> [f64; 3] {
+        [0, 1, 2].map(|a| self.domain_max[a] - self.domain_min[a])
+    }
+    pub fn beam(&self) -> Option<&spec::Beam> {
+        self.spec.beam.as_ref()
+    }
+    /// Top of the highest body (m): the default surface of the beam cone.
+    pub fn top(&self) -> f64 {
+        self.bodies
+            .iter()
+            .map(|b| b.max[2])
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+    /// Output interval (s).
+    pub fn output_interval(&self) -> f64 {
+        self.spec
+            .output
+            .interval
+            .unwrap_or(self.spec.numerics.end_time / 10.0)
+    }
+}
+
+const AXES: [&str; 3] = ["x", "y", "z"];
+
+struct Checker {
+    errors: Vec<(String, String)>,
+}
+
+impl Checker {
+    fn fail(&mut self, key: impl Into<String>, reason: impl Into<String>) {
+        self.errors.push((key.into(), reason.into()));
+    }
+    fn positive(&mut self, key: &str, v: f64) -> bool {
+        if v > 0.0 {
+            return true;
+        }
+        self.fail(key, format!("must be > 0, got {v}"));
+        false
+    }
+    fn non_negative(&mut self, key: &str, v: f64) {
+        if v < 0.0 {
+            self.fail(key, format!("must be >= 0, got {v}"));
+        }
+    }
+    fn within(&mut self, key: &str, v: f64, lo: f64, hi: f64) {
+        if !(lo..=hi).contains(&v) {
+            self.fail(key, format!("must be in [{lo}, {hi}], got {v}"));
+        }
+    }
+}
+
+/// Every float of the document must be finite: TOML allows nan and inf.
+fn non_finite(v: &toml::Value, path: String, out: &mut Vec<(String, String)>) {
+    match v {
+        toml::Value::Float(f) if !f.is_finite() => {
+            out.push((path, format!("must be a finite number, got {f}")))
+        }
+        toml::Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                non_finite(x, format!("{path}[{i}]"), out);
+            }
+        }
+        toml::Value::Table(t) => {
+            for (k, x) in t {
+                let p = if path.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{path}.{k}")
+                };
+                non_finite(x, p, out);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn resolve_material(c: &mut Checker, name: &str, m: &spec::MaterialSpec) -> Option<Material> {
+    let key = |f: &str| format!("materials.{name}.{f}");
+    let base = match &m.base {
+        Some(b) => match material::builtin(b) {
+            Some(mat) => Some(mat),
+            None => {
+                c.fail(key("base"), format!("unknown built-in material {b:?} (known: iron)"));
+                return None;
+            }
+        },
+        None => None,
+    };
+    let mut missing = false;
+    let mut get = |c: &mut Checker, f: &str, v: Option<f64>, b: Option<f64>| -> f64 {
+        match v.or(b) {
+            Some(x) => x,
+            None => {
+                c.fail(key(f), "missing (give it, or `base` a built-in material)");
+                missing = true;
+                0.0
+            }
+        }
+    };
+    let b = base.as_ref();
+    let mat = Material {
+        name: name.to_owned(),
+        solid_density: get(c, "solid_density", m.solid_density, b.map(|b| b.solid_density)),
+        solid: Vec::new(),
+        liquid_cp: get(c, "liquid_cp", m.liquid_cp, b.map(|b| b.liquid_cp)),
+        liquid_conductivity: get(
+            c,
+            "liquid_conductivity",
+            m.liquid_conductivity,
+            b.map(|b| b.liquid_conductivity),
+        ),
+        liquid_density: get(c, "liquid_density", m.liquid_density, b.map(|b| b.liquid_density)),
+        liquid_density_slope: get(
+            c,
+            "liquid_density_slope",
+            m.liquid_density_slope,
+            b.map(|b| b.liquid_density_slope),
+        ),
+        melting_temperature: get(
+            c,
+            "melting_temperature",
+            m.melting_temperature,
+            b.map(|b| b.melting_temperature),
+        ),
+        latent_heat_fusion: get(
+            c,
+            "latent_heat_fusion",
+            m.latent_heat_fusion,
+            b.map(|b| b.latent_heat_fusion),
+        ),
+        boiling_temperature: get(
+            c,
+            "boiling_temperature",
+            m.boiling_temperature,
+            b.map(|b| b.boiling_temperature),
+        ),
+        latent_heat_vaporisation: get(
+            c,
+            "latent_heat_vaporisation",
+            m.latent_heat_vaporisation,
+            b.map(|b| b.latent_heat_vaporisation),
+        ),
+        gas_cp: get(c, "gas_cp", m.gas_cp, b.map(|b| b.gas_cp)),
+        gas_conductivity: get(
+            c,
+            "gas_conductivity",
+            m.gas_conductivity,
+            b.map(|b| b.gas_conductivity),
+        ),
+        molar_mass: get(c, "molar_mass", m.molar_mass, b.map(|b| b.molar_mass)),
+    };
+    let solid = m.solid.clone().or(base.map(|b| b.solid));
+    if solid.is_none() {
+        c.fail(key("solid"), "missing: a table of { T, cp, conductivity } rows");
+    }
+    if missing || solid.is_none() {
+        return None;
+    }
+    let mut mat = Material {
+        solid: solid.unwrap(),
+        ..mat
+    };
+    let mut ok = true;
+    if mat.solid.is_empty() {
+        c.fail(key("solid"), "needs at least one row");
+        ok = false;
+    }
+    for (i, r) in mat.solid.iter().enumerate() {
+        ok &= c.positive(&key(&format!("solid[{i}].T")), r.t);
+        ok &= c.positive(&key(&format!("solid[{i}].cp")), r.cp);
+        ok &= c.positive(&key(&format!("solid[{i}].conductivity")), r.conductivity);
+        if i > 0 && r.t <= mat.solid[i - 1].t {
+            c.fail(
+                key(&format!("solid[{i}].T")),
+                format!(
+                    "the table must be strictly increasing in T: {} K follows {} K",
+                    r.t,
+                    mat.solid[i - 1].t
+                ),
+            );
+            ok = false;
+        }
+    }
+    for (f, v) in [
+        ("solid_density", mat.solid_density),
+        ("liquid_cp", mat.liquid_cp),
+        ("liquid_conductivity", mat.liquid_conductivity),
+        ("liquid_density", mat.liquid_density),
+        ("melting_temperature", mat.melting_temperature),
+        ("latent_heat_fusion", mat.latent_heat_fusion),
+        ("boiling_temperature", mat.boiling_temperature),
+        ("latent_heat_vaporisation", mat.latent_heat_vaporisation),
+        ("gas_cp", mat.gas_cp),
+        ("gas_conductivity", mat.gas_conductivity),
+        ("molar_mass", mat.molar_mass),
+    ] {
+        ok &= c.positive(&key(f), v);
+    }
+    if mat.melting_temperature >= mat.boiling_temperature {
+        c.fail(
+            key("melting_temperature"),
+            format!(
+                "must be below boiling_temperature ({} K >= {} K)",
+                mat.melting_temperature, mat.boiling_temperature
+            ),
+        );
+        ok = false;
+    }
+    let rho_at_boil = mat.liquid_density
+        - mat.liquid_density_slope * (mat.boiling_temperature - mat.melting_temperature);
+    if ok && rho_at_boil <= 0.0 {
+        c.fail(
+            key("liquid_density_slope"),
+            format!("makes the liquid density {rho_at_boil} kg/m^3 at boiling"),
+        );
+        ok = false;
+    }
+    mat.name = name.to_owned();
+    ok.then_some(mat)
+}
+
+fn check_box(c: &mut Checker, key: &str, min: [f64; 3], max: [f64; 3]) -> bool {
+    let mut ok = true;
+    for a in 0..3 {
+        if max[a] <= min[a] {
+            c.fail(
+                format!("{key}.max"),
+                format!(
+                    "must exceed {key}.min along {}: {} <= {}",
+                    AXES[a], max[a], min[a]
+                ),
+            );
+            ok = false;
+        }
+    }
+    ok
+}
+
+pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
+    let mut c = Checker { errors: Vec::new() };
+    if let Ok(v) = text.parse::<toml::Table>() {
+        non_finite(&toml::Value::Table(v), String::new(), &mut c.errors);
+    }
+    let finite = c.errors.is_empty();
+    let d = &spec.domain;
+    let domain_ok = finite && check_box(&mut c, "domain", d.min, d.max);
+    let mut periodic = [false; 3];
+    for (i, p) in d.periodic.iter().enumerate() {
+        match AXES.iter().position(|a| a == p) {
+            Some(a) => periodic[a] = true,
+            None => c.fail(
+                format!("domain.periodic[{i}]"),
+                format!("unknown axis {p:?}: use \"x\", \"y\" or \"z\""),
+            ),
+        }
+    }
+
+    // Materials: the case's own, then built-ins referenced by name.
+    let mut materials: Vec<Material> = Vec::new();
+    for (name, m) in &spec.materials {
+        if let Some(mat) = resolve_material(&mut c, name, m) {
+            materials.push(mat);
+        }
+    }
+
+    let n = &spec.numerics;
+    let dx_ok = c.positive("numerics.dx", n.dx);
+    c.within("numerics.h_over_dx", n.h_over_dx, 1.0, 2.5);
+    if c.positive("numerics.courant", n.courant) && n.courant > 1.0 {
+        c.fail("numerics.courant", format!("must be <= 1, got {}", n.courant));
+    }
+    c.positive("numerics.end_time", n.end_time);
+    if c.positive("numerics.tolerance", n.tolerance) && n.tolerance >= 1.0 {
+        c.fail("numerics.tolerance", format!("must be < 1, got {}", n.tolerance));
+    }
+    if n.max_iterations == 0 {
+        c.fail("numerics.max_iterations", "must be >= 1, got 0");
+    }
+    if let Some(dt) = n.heat_dt {
+        c.positive("numerics.heat_dt", dt);
+    }
+    c.positive("numerics.diffusion_number", n.diffusion_number);
+    c.positive("numerics.beam_step_fraction", n.beam_step_fraction);
+    if n.nonlinear_passes == 0 {
+        c.fail("numerics.nonlinear_passes", "must be >= 1, got 0");
+    }
+
+    let f = &spec.flow;
+    if let Some(v) = f.expected_velocity {
+        c.positive("flow.expected_velocity", v);
+    }
+    if let Some(v) = f.sound_speed {
+        c.positive("flow.sound_speed", v);
+    }
+    c.non_negative("flow.skin", f.skin);
+    if f.heat_every == 0 {
+        c.fail("flow.heat_every", "must be >= 1, got 0");
+    }
+
+    if let Some(i) = spec.output.interval {
+        c.positive("output.interval", i);
+    }
+    if !(64..=8192).contains(&spec.output.image_width) {
+        c.fail(
+            "output.image_width",
+            format!("must be in [64, 8192], got {}", spec.output.image_width),
+        );
+    }
+
+    if let Some(b) = &spec.beam {
+        c.positive("beam.power", b.power);
+        if c.positive("beam.efficiency", b.efficiency) && b.efficiency > 1.0 {
+            c.fail("beam.efficiency", format!("must be <= 1, got {}", b.efficiency));
+        }
+        c.non_negative("beam.speed", b.speed);
+        c.positive("beam.spot_radius", b.spot_radius);
+        c.positive("beam.depth", b.depth);
+        if b.stop_x.is_some() && b.stop_time.is_some() {
+            c.fail("beam.stop_time", "give stop_x or stop_time, not both");
+        }
+        if let Some(t) = b.stop_time {
+            c.positive("beam.stop_time", t);
+        }
+    }
+
+    // Bodies.
+    if spec.bodies.is_empty() {
+        c.fail("body", "a case needs at least one [[body]]");
+    }
+    let mut bodies = Vec::new();
+    for (i, b) in spec.bodies.iter().enumerate() {
+        let key = format!("body[{i}]");
+        let mat = materials
+            .iter()
+            .position(|m| m.name == b.material)
+            .or_else(|| {
+                let m = material::builtin(&b.material)?;
+                materials.push(m);
+                Some(materials.len() - 1)
+            });
+        if mat.is_none() && !spec.materials.contains_key(&b.material) {
+            let mut known: Vec<&str> = spec.materials.keys().map(String::as_str).collect();
+            known.push("iron");
+            c.fail(
+                format!("{key}.material"),
+                format!("unknown material {:?} (known: {})", b.material, known.join(", ")),
+            );
+        }
+        c.positive(&format!("{key}.initial_temperature"), b.initial_temperature);
+        if let Some(t) = b.fixed_temperature {
+            c.positive(&format!("{key}.fixed_temperature"), t);
+        }
+        if !finite || !check_box(&mut c, &key, b.min, b.max) {
+            continue;
+        }
+        if domain_ok {
+            let tol = 1e-9 * (0..3).map(|a| d.max[a] - d.min[a]).fold(0.0, f64::max);
+            for a in 0..3 {
+                if b.min[a] < d.min[a] - tol || b.max[a] > d.max[a] + tol {
+                    c.fail(
+                        key.clone(),
+                        format!(
+                            "lies outside the domain along {}: [{}, {}] not within [{}, {}]",
+                            AXES[a], b.min[a], b.max[a], d.min[a], d.max[a]
+                        ),
+                    );
+                    break;
+                }
+            }
+        }
+        let mut counts = [1u32; 3];
+        let mut spacing = [n.dx; 3];
+        if dx_ok {
+            for a in 0..3 {
+                let ext = b.max[a] - b.min[a];
+                if ext < n.dx * (1.0 - 1e-9) {
+                    c.fail(
+                        key.clone(),
+                        format!(
+                            "is thinner than dx along {}: {} m < {} m",
+                            AXES[a], ext, n.dx
+                        ),
+                    );
+                }
+                let k = (ext / n.dx).round().clamp(1.0, 1e7);
+                counts[a] = k as u32;
+                spacing[a] = ext / k;
+            }
+        }
+        if let Some(mi) = mat {
+            bodies.push(Body {
+                name: b.name.clone().unwrap_or_else(|| format!("body {i}")),
+                min: b.min,
+                max: b.max,
+                material: mi,
+                initial_temperature: b.initial_temperature,
+                fixed_temperature: b.fixed_temperature,
+                rigid: b.rigid,
+                velocity: b.velocity.unwrap_or([0.0; 3]),
+                counts,
+                spacing,
+            });
+        }
+    }
+    // Bodies may touch but not overlap.
+    for i in 0..bodies.len() {
+        for j in i + 1..bodies.len() {
+            let (a, b) = (&bodies[i], &bodies[j]);
+            let tol = 1e-9 * n.dx;
+            if (0..3).all(|k| a.min[k] < b.max[k] - tol && b.min[k] < a.max[k] - tol) {
+                c.fail(
+                    format!("body[{j}]"),
+                    format!("overlaps body[{i}] ({} and {})", b.name, a.name),
+                );
+            }
+        }
+    }
+    let total: u64 = bodies.iter().map(Body::particles).sum();
+    if total >= 1 << 27 {
+        c.fail(
+            "numerics.dx",
+            format!("gives {total} particles; at most 134217727 are supported"),
+        );
+    }
+    for (i, p) in spec.probes.iter().enumerate() {
+        if domain_ok && (0..3).any(|a| p.position[a] < d.min[a] || p.position[a] > d.max[a]) {
+            c.fail(format!("probe[{i}].position"), "lies outside the domain");
+        }
+        if spec.probes[..i].iter().any(|q| q.name == p.name) {
+            c.fail(format!("probe[{i}].name"), format!("{:?} is used twice", p.name));
+        }
+    }
+
+    if !c.errors.is_empty() {
+        // One message per key: a NaN need not also be reported as not positive.
+        let mut seen = std::collections::HashSet::new();
+        c.errors.retain(|(k, _)| seen.insert(k.clone()));
+        let mut errs: Vec<Error> = c
+            .errors
+            .into_iter()
+            .map(|(key, reason)| {
+                let line = locate::line_of(text, &key).map(|l| (file.to_owned(), l));
+                Error::Invalid { key, reason, line }
+            })
+            .collect();
+        return Err(if errs.len() == 1 {
+            errs.pop().unwrap()
+        } else {
+            Error::Many(errs)
+        });
+    }
+    let h = n.h_over_dx * n.dx;
+    let gravity = spec.physics.gravity.unwrap_or(spec.physics.flow);
+    Ok(Case {
+        file: file.to_owned(),
+        domain_min: d.min,
+        domain_max: d.max,
+        periodic,
+        materials,
+        bodies,
+        h,
+        gravity,
+        spec,
+    })
+}

@@ -1,0 +1,94 @@
+//! The particle set on the CPU: every body filled with a lattice before upload.
+
+use crate::case::Case;
+
+/// Bits of a particle's `flags` word (WGSL: shaders/shared/flags.wgsl).
+pub mod flags {
+    /// held at its body's fixed temperature (Dirichlet boundary)
+    pub const FIXED: u32 = 1;
+    /// never moves or melts (walls)
+    pub const RIGID: u32 = 2;
+    /// has been liquid (fusion zone)
+    pub const FUSED: u32 = 4;
+    /// evaporated and removed from the simulation
+    pub const REMOVED: u32 = 8;
+    /// moves with the flow (liquid or gas)
+    pub const MOBILE: u32 = 16;
+    /// the body index sits in bits 8..16, the material index in bits 16..24
+    pub const BODY_SHIFT: u32 = 8;
+    pub const MATERIAL_SHIFT: u32 = 16;
+}
+
+/// Particles in input order (body by body, x fastest), positions relative to the domain minimum.
+#[derive(Debug, Clone, Default)]
+pub struct ParticleSet {
+    /// xyz (m, relative to the domain minimum), w = mass (kg)
+    pub pos: Vec<[f32; 4]>,
+    /// xyz velocity (m/s), w = density (kg/m^3)
+    pub vel: Vec<[f32; 4]>,
+    /// initial temperature (K)
+    pub temperature: Vec<f32>,
+    /// flags | body << 8 | material << 16
+    pub info: Vec<u32>,
+    /// per body: first particle and count
+    pub body_ranges: Vec<(u32, u32)>,
+}
+
+impl ParticleSet {
+    pub fn len(&self) -> usize {
+        self.pos.len()
+    }
+    pub fn is_empty(&self) -> bool {
+        self.pos.is_empty()
+    }
+}
+
+/// Fills every body with particles on a lattice: body extent / count along each axis (within
+/// half a spacing of dx), particle centres half a spacing inside the faces, so that a gap between
+/// two bodies is kept exactly. Mass = density x the particle's lattice cell volume.
+pub fn fill(case: &Case) -> ParticleSet {
+    let mut p = ParticleSet::default();
+    let o = case.domain_min;
+    for (bi, b) in case.bodies.iter().enumerate() {
+        let m = &case.materials[b.material];
+        let t0 = b.fixed_temperature.unwrap_or(b.initial_temperature);
+        let volume: f64 = b.spacing.iter().product();
+        // Solid below melting, else liquid density at its temperature.
+        let rho = if t0 < m.melting_temperature || b.rigid {
+            m.solid_density
+        } else {
+            m.liquid_density - m.liquid_density_slope * (t0 - m.melting_temperature)
+        };
+        let mass = (rho * volume) as f32;
+        let mut f = 0;
+        if b.fixed_temperature.is_some() {
+            f |= flags::FIXED;
+        }
+        if b.rigid {
+            f |= flags::RIGID;
+        }
+        let info = f | (bi as u32) << flags::BODY_SHIFT | (b.material as u32) << flags::MATERIAL_SHIFT;
+        let first = p.pos.len() as u32;
+        let [nx, ny, nz] = b.counts;
+        for k in 0..nz {
+            for j in 0..ny {
+                for i in 0..nx {
+                    let c = [i, j, k];
+                    let x: [f64; 3] =
+                        [0, 1, 2].map(|a| b.min[a] + (c[a] as f64 + 0.5) * b.spacing[a] - o[a]);
+                    p.pos.push([x[0] as f32, x[1] as f32, x[2] as f32, mass]);
+                    p.vel.push([
+                        b.velocity[0] as f32,
+                        b.velocity[1] as f32,
+                        b.velocity[2] as f32,
+                        rho as f32,
+                    ]);
+                    p.temperature.push(t0 as f32);
+                    p.info.push(info);
+                }
+            }
+        }
+        p.body_ranges.push((first, p.pos.len() as u32 - first));
+    }
+    p
+}

@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The tests: builds ebweld and runs every test, GPU tests on whatever adapter is found (lavapipe
+# where there is no GPU; it is installed if missing). A test that finds no adapter fails.
+set -euo pipefail
+cd "$(dirname "$0")"
+source scripts/setup.sh
+cargo test --release -- --test-threads 1 "$@"
