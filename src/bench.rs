@@ -91,7 +91,9 @@ pub fn lattice_block(n: u64, dx: f64) -> (Vec<[f32; 4]>, f64) {
     // Deterministic shuffle (linear congruential), so the sort starts from disorder.
     let mut s = 0x2545F4914F6CDD1Du64;
     for i in (1..pos.len()).rev() {
-        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         pos.swap(i, (s >> 33) as usize % (i + 1));
     }
     (pos, side as f64 * dx)

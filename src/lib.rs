@@ -5,9 +5,11 @@ pub mod case;
 pub mod error;
 pub mod estimate;
 pub mod gpu;
+pub mod heat;
 pub mod neighbours;
 pub mod params;
 pub mod particles;
+pub mod sim;
 pub mod sph;
 
 pub use error::{Error, Result};

@@ -5,7 +5,11 @@ use ebweld::{case, estimate, gpu::Gpu, Error};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "ebweld", version, about = "Electron beam welding simulated with SPH on the GPU")]
+#[command(
+    name = "ebweld",
+    version,
+    about = "Electron beam welding simulated with SPH on the GPU"
+)]
 struct Cli {
     /// Pick the GPU adapter whose name contains this (also: EBWELD_ADAPTER)
     #[arg(long, global = true)]
@@ -64,11 +68,18 @@ fn info(json: bool) -> Result<(), Error> {
         return Err(Gpu::open(None).err().unwrap());
     }
     for (i, a) in list.iter().enumerate() {
-        println!("adapter {i}{}: {}", if i == 0 { " (default)" } else { "" }, a.name);
+        println!(
+            "adapter {i}{}: {}",
+            if i == 0 { " (default)" } else { "" },
+            a.name
+        );
         println!("  backend:                  {}", a.backend);
         println!("  device type:              {}", a.device_type);
         println!("  driver:                   {} {}", a.driver, a.driver_info);
-        println!("  max buffer size:          {} MiB", a.max_buffer_size >> 20);
+        println!(
+            "  max buffer size:          {} MiB",
+            a.max_buffer_size >> 20
+        );
         println!(
             "  max storage binding size: {} MiB",
             a.max_storage_buffer_binding_size >> 20
@@ -80,7 +91,10 @@ fn info(json: bool) -> Result<(), Error> {
             a.max_compute_workgroups_per_dimension,
             a.max_compute_workgroup_storage_size
         );
-        println!("  storage buffers / stage:  {}", a.max_storage_buffers_per_shader_stage);
+        println!(
+            "  storage buffers / stage:  {}",
+            a.max_storage_buffers_per_shader_stage
+        );
         println!("  timestamp queries:        {}", a.timestamp_query);
     }
     Ok(())
@@ -184,13 +198,15 @@ fn check(path: &str) -> Result<(), Error> {
     Ok(())
 }
 
-fn bench(adapter: Option<&str>, json: Option<String>, sizes: Option<Vec<u64>>) -> Result<(), Error> {
+fn bench(
+    adapter: Option<&str>,
+    json: Option<String>,
+    sizes: Option<Vec<u64>>,
+) -> Result<(), Error> {
     let gpu = Gpu::open(adapter)?;
     let sizes = sizes.unwrap_or_else(|| {
         let mut s = vec![100_000, 1_000_000];
-        if gpu.info.device_type != wgpu::DeviceType::Cpu
-            && gpu.limits.max_buffer_size >= 4 << 30
-        {
+        if gpu.info.device_type != wgpu::DeviceType::Cpu && gpu.limits.max_buffer_size >= 4 << 30 {
             s.push(10_000_000);
         }
         s

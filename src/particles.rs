@@ -67,7 +67,8 @@ pub fn fill(case: &Case) -> ParticleSet {
         if b.rigid {
             f |= flags::RIGID;
         }
-        let info = f | (bi as u32) << flags::BODY_SHIFT | (b.material as u32) << flags::MATERIAL_SHIFT;
+        let info =
+            f | (bi as u32) << flags::BODY_SHIFT | (b.material as u32) << flags::MATERIAL_SHIFT;
         let first = p.pos.len() as u32;
         let [nx, ny, nz] = b.counts;
         for k in 0..nz {

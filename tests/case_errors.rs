@@ -34,7 +34,11 @@ fn broken_cases_are_refused_with_the_key_named() {
             .trim()
             .to_owned();
         let (code, err) = check(&f);
-        println!("{}: exit {code}: {}", f.file_name().unwrap().to_string_lossy(), err.trim());
+        println!(
+            "{}: exit {code}: {}",
+            f.file_name().unwrap().to_string_lossy(),
+            err.trim()
+        );
         assert_eq!(code, 2, "{}: exit status", f.display());
         assert!(!err.contains("panicked"), "{}: panicked", f.display());
         assert!(
@@ -42,7 +46,11 @@ fn broken_cases_are_refused_with_the_key_named() {
             "{}: message does not name {expect}: {err}",
             f.display()
         );
-        assert!(err.contains(".toml:"), "{}: no file and line in {err}", f.display());
+        assert!(
+            err.contains(".toml:"),
+            "{}: no file and line in {err}",
+            f.display()
+        );
     }
 }
 

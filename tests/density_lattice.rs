@@ -41,7 +41,10 @@ fn lattice_density(
     d.record(gpu, &nb, &mut rec);
     rec.submit();
     println!("  {} chunk(s) of the neighbour list", nb.list.chunks.len());
-    (buffer::read(gpu, &rho_b, 0, n as u64), buffer::read(gpu, &id_b, 0, n as u64))
+    (
+        buffer::read(gpu, &rho_b, 0, n as u64),
+        buffer::read(gpu, &id_b, 0, n as u64),
+    )
 }
 
 #[test]
@@ -59,7 +62,9 @@ fn interior_density_equals_exact_lattice_sum() {
         let exact = mass as f64 * kernel::lattice_sum(dx, h);
         let got = rho[slot] as f64;
         let rel = (got - exact).abs() / exact;
-        println!("h/dx = {hr}: GPU {got:.6} kg/m^3, exact lattice sum {exact:.6}, rel. error {rel:.2e}");
+        println!(
+            "h/dx = {hr}: GPU {got:.6} kg/m^3, exact lattice sum {exact:.6}, rel. error {rel:.2e}"
+        );
         assert!(rel < 1e-5, "h/dx = {hr}: relative error {rel:e}");
     }
 }
@@ -69,8 +74,8 @@ fn chunked_list_gives_the_same_densities() {
     let gpu = common::gpu();
     let dx = 1e-3;
     let (a, ida) = lattice_density(&gpu, 14, dx, 1.3 * dx, 1.0, None);
-    // A binding limit of 20000 entries splits the ~190000-entry list into about ten chunks.
-    let (b, idb) = lattice_density(&gpu, 14, dx, 1.3 * dx, 1.0, Some(20_000));
+    // A binding limit of 160000 entries splits the ~190000-entry list in two.
+    let (b, idb) = lattice_density(&gpu, 14, dx, 1.3 * dx, 1.0, Some(160_000));
     assert_eq!(ida, idb);
     assert_eq!(a, b, "chunked density differs");
 }

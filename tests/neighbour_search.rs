@@ -1,4 +1,5 @@
 //! The GPU neighbour search against CPU references, and the GPU prefix scan against a CPU scan.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 
@@ -115,7 +116,10 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
     // The sorted positions must be a permutation of the input, in cell order.
     let sorted: Vec<[f32; 4]> = buffer::read(gpu, &pos_b, 0, n as u64);
     for (s, &id) in ids.iter().enumerate() {
-        assert_eq!(sorted[s], pos[id as usize], "reorder mixed up particle {id}");
+        assert_eq!(
+            sorted[s], pos[id as usize],
+            "reorder mixed up particle {id}"
+        );
     }
     let mut out = PairSet::new();
     for s in 0..n as usize {
@@ -143,7 +147,10 @@ fn check(gpu: &Gpu, what: &str, pts: &[[f64; 3]], grid: Grid) {
         ambiguous.len()
     );
     assert!(missing.is_empty(), "{what}: GPU missed pairs {missing:?}");
-    assert!(extra.is_empty(), "{what}: GPU found pairs beyond the radius {extra:?}");
+    assert!(
+        extra.is_empty(),
+        "{what}: GPU found pairs beyond the radius {extra:?}"
+    );
 }
 
 fn random_points(rng: &mut Rng, n: usize, len: [f64; 3]) -> Vec<[f64; 3]> {
@@ -191,7 +198,7 @@ fn particles_exactly_on_cell_faces() {
     let gpu = gpu();
     let mut rng = Rng::new(17);
     let cell = 0.125; // exact in binary, so faces are exact in f32 too
-    // Random points with a random subset of their coordinates moved onto the nearest face.
+                      // Random points with a random subset of their coordinates moved onto the nearest face.
     let pts: Vec<[f64; 3]> = (0..3000)
         .map(|_| {
             let mask = rng.next_u64();

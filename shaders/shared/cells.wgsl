@@ -45,3 +45,59 @@ fn neighbour_cell(c: i32, d: i32, n: i32, periodic: bool) -> vec2<i32> {
     }
     return vec2<i32>(x, 0);
 }
+
+// Sorted slot range of every cell: cell c holds slots cell_start[c] .. cell_start[c + 1].
+@group(0) @binding(24) var<storage, read> cell_start: array<u32>;
+
+// One contiguous range of candidate neighbours and the image shift it carries.
+struct Segment {
+    a: u32,
+    b: u32,
+    // image offset (m) to add to the candidates' positions, and its entry code bits
+    offset: vec3<f32>,
+    code: u32,
+}
+
+// Candidates around cell c come in segments: 9 rows of three x-adjacent cells, each one
+// contiguous range unless x is periodic (then every cell is a segment of its own: 27).
+fn segment_count() -> u32 {
+    if (params.periodic.x == 1u) {
+        return 27u;
+    }
+    return 9u;
+}
+
+// Segment s of the candidates around cell c; empty (a == b) where it lies outside the domain.
+fn cell_segment(c: vec3<i32>, s: u32) -> Segment {
+    var out: Segment;
+    out.a = 0u;
+    out.b = 0u;
+    let n = vec3<i32>(params.dims.xyz);
+    let per = params.periodic.xyz == vec3<u32>(1u);
+    var row = s;
+    var sx = 0;
+    var xcell = 0;
+    if (per.x) {
+        row = s / 3u;
+        let x = neighbour_cell(c.x, i32(s % 3u) - 1, n.x, true);
+        sx = x.y;
+        xcell = x.x;
+    }
+    let z = neighbour_cell(c.z, i32(row / 3u) - 1, n.z, per.z);
+    let y = neighbour_cell(c.y, i32(row % 3u) - 1, n.y, per.y);
+    if (z.y == 2 || y.y == 2) {
+        return out;
+    }
+    let base = u32(n.x) * (u32(y.x) + u32(n.y) * u32(z.x));
+    if (per.x) {
+        out.a = cell_start[base + u32(xcell)];
+        out.b = cell_start[base + u32(xcell) + 1u];
+    } else {
+        out.a = cell_start[base + u32(max(c.x - 1, 0))];
+        out.b = cell_start[base + u32(min(c.x + 1, n.x - 1)) + 1u];
+    }
+    let shift = vec3<i32>(sx, y.y, z.y);
+    out.offset = vec3<f32>(shift) * params.length.xyz;
+    out.code = image_code(shift) << INDEX_BITS;
+    return out;
+}

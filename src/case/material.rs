@@ -141,8 +141,7 @@ impl Material {
         self.h_melt_start() + self.latent_heat_fusion
     }
     pub fn h_boil_start(&self) -> f64 {
-        self.h_melt_end()
-            + self.liquid_cp * (self.boiling_temperature - self.melting_temperature)
+        self.h_melt_end() + self.liquid_cp * (self.boiling_temperature - self.melting_temperature)
     }
     pub fn h_boil_end(&self) -> f64 {
         self.h_boil_start() + self.latent_heat_vaporisation

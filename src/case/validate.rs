@@ -140,7 +140,10 @@ fn resolve_material(c: &mut Checker, name: &str, m: &spec::MaterialSpec) -> Opti
         Some(b) => match material::builtin(b) {
             Some(mat) => Some(mat),
             None => {
-                c.fail(key("base"), format!("unknown built-in material {b:?} (known: iron)"));
+                c.fail(
+                    key("base"),
+                    format!("unknown built-in material {b:?} (known: iron)"),
+                );
                 return None;
             }
         },
@@ -160,7 +163,12 @@ fn resolve_material(c: &mut Checker, name: &str, m: &spec::MaterialSpec) -> Opti
     let b = base.as_ref();
     let mat = Material {
         name: name.to_owned(),
-        solid_density: get(c, "solid_density", m.solid_density, b.map(|b| b.solid_density)),
+        solid_density: get(
+            c,
+            "solid_density",
+            m.solid_density,
+            b.map(|b| b.solid_density),
+        ),
         solid: Vec::new(),
         liquid_cp: get(c, "liquid_cp", m.liquid_cp, b.map(|b| b.liquid_cp)),
         liquid_conductivity: get(
@@ -169,7 +177,12 @@ fn resolve_material(c: &mut Checker, name: &str, m: &spec::MaterialSpec) -> Opti
             m.liquid_conductivity,
             b.map(|b| b.liquid_conductivity),
         ),
-        liquid_density: get(c, "liquid_density", m.liquid_density, b.map(|b| b.liquid_density)),
+        liquid_density: get(
+            c,
+            "liquid_density",
+            m.liquid_density,
+            b.map(|b| b.liquid_density),
+        ),
         liquid_density_slope: get(
             c,
             "liquid_density_slope",
@@ -211,7 +224,10 @@ fn resolve_material(c: &mut Checker, name: &str, m: &spec::MaterialSpec) -> Opti
     };
     let solid = m.solid.clone().or(base.map(|b| b.solid));
     if solid.is_none() {
-        c.fail(key("solid"), "missing: a table of { T, cp, conductivity } rows");
+        c.fail(
+            key("solid"),
+            "missing: a table of { T, cp, conductivity } rows",
+        );
     }
     if missing || solid.is_none() {
         return None;
@@ -327,11 +343,17 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     let dx_ok = c.positive("numerics.dx", n.dx);
     c.within("numerics.h_over_dx", n.h_over_dx, 1.0, 2.5);
     if c.positive("numerics.courant", n.courant) && n.courant > 1.0 {
-        c.fail("numerics.courant", format!("must be <= 1, got {}", n.courant));
+        c.fail(
+            "numerics.courant",
+            format!("must be <= 1, got {}", n.courant),
+        );
     }
     c.positive("numerics.end_time", n.end_time);
     if c.positive("numerics.tolerance", n.tolerance) && n.tolerance >= 1.0 {
-        c.fail("numerics.tolerance", format!("must be < 1, got {}", n.tolerance));
+        c.fail(
+            "numerics.tolerance",
+            format!("must be < 1, got {}", n.tolerance),
+        );
     }
     if n.max_iterations == 0 {
         c.fail("numerics.max_iterations", "must be >= 1, got 0");
@@ -370,7 +392,10 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     if let Some(b) = &spec.beam {
         c.positive("beam.power", b.power);
         if c.positive("beam.efficiency", b.efficiency) && b.efficiency > 1.0 {
-            c.fail("beam.efficiency", format!("must be <= 1, got {}", b.efficiency));
+            c.fail(
+                "beam.efficiency",
+                format!("must be <= 1, got {}", b.efficiency),
+            );
         }
         c.non_negative("beam.speed", b.speed);
         c.positive("beam.spot_radius", b.spot_radius);
@@ -403,7 +428,11 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
             known.push("iron");
             c.fail(
                 format!("{key}.material"),
-                format!("unknown material {:?} (known: {})", b.material, known.join(", ")),
+                format!(
+                    "unknown material {:?} (known: {})",
+                    b.material,
+                    known.join(", ")
+                ),
             );
         }
         c.positive(&format!("{key}.initial_temperature"), b.initial_temperature);
@@ -415,31 +444,26 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
         }
         if domain_ok {
             let tol = 1e-9 * (0..3).map(|a| d.max[a] - d.min[a]).fold(0.0, f64::max);
-            for a in 0..3 {
-                if b.min[a] < d.min[a] - tol || b.max[a] > d.max[a] + tol {
-                    c.fail(
-                        key.clone(),
-                        format!(
-                            "lies outside the domain along {}: [{}, {}] not within [{}, {}]",
-                            AXES[a], b.min[a], b.max[a], d.min[a], d.max[a]
-                        ),
-                    );
-                    break;
-                }
+            let outside = (0..3).find(|&a| b.min[a] < d.min[a] - tol || b.max[a] > d.max[a] + tol);
+            if let Some(a) = outside {
+                c.fail(
+                    key.clone(),
+                    format!(
+                        "lies outside the domain along {}: [{}, {}] not within [{}, {}]",
+                        AXES[a], b.min[a], b.max[a], d.min[a], d.max[a]
+                    ),
+                );
             }
         }
         let mut counts = [1u32; 3];
         let mut spacing = [n.dx; 3];
         if dx_ok {
-            for a in 0..3 {
+            for (a, axis) in AXES.iter().enumerate() {
                 let ext = b.max[a] - b.min[a];
                 if ext < n.dx * (1.0 - 1e-9) {
                     c.fail(
                         key.clone(),
-                        format!(
-                            "is thinner than dx along {}: {} m < {} m",
-                            AXES[a], ext, n.dx
-                        ),
+                        format!("is thinner than dx along {axis}: {ext} m < {} m", n.dx),
                     );
                 }
                 let k = (ext / n.dx).round().clamp(1.0, 1e7);
@@ -487,7 +511,10 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
             c.fail(format!("probe[{i}].position"), "lies outside the domain");
         }
         if spec.probes[..i].iter().any(|q| q.name == p.name) {
-            c.fail(format!("probe[{i}].name"), format!("{:?} is used twice", p.name));
+            c.fail(
+                format!("probe[{i}].name"),
+                format!("{:?} is used twice", p.name),
+            );
         }
     }
 

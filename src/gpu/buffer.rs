@@ -11,7 +11,7 @@ const STORAGE: wgpu::BufferUsages = wgpu::BufferUsages::STORAGE
 /// A storage buffer holding `data`.
 pub fn storage_init<T: Pod>(gpu: &Gpu, label: &str, data: &[T]) -> wgpu::Buffer {
     if data.is_empty() {
-        return storage_zeroed(gpu, label, 4);
+        return storage_zeroed(gpu, label, 16);
     }
     gpu.device
         .create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -21,11 +21,11 @@ pub fn storage_init<T: Pod>(gpu: &Gpu, label: &str, data: &[T]) -> wgpu::Buffer 
         })
 }
 
-/// A zero-filled storage buffer of `bytes` (at least 4).
+/// A zero-filled storage buffer of `bytes` (at least 16: one element of any array type).
 pub fn storage_zeroed(gpu: &Gpu, label: &str, bytes: u64) -> wgpu::Buffer {
     gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
-        size: bytes.max(4).next_multiple_of(4),
+        size: bytes.max(16).next_multiple_of(4),
         usage: STORAGE,
         mapped_at_creation: false,
     })
@@ -90,4 +90,29 @@ pub fn read<T: Pod>(gpu: &Gpu, buf: &wgpu::Buffer, first: u64, count: u64) -> Ve
 /// Reads a whole buffer of `T`.
 pub fn read_all<T: Pod>(gpu: &Gpu, buf: &wgpu::Buffer) -> Vec<T> {
     read(gpu, buf, 0, buf.size() / std::mem::size_of::<T>() as u64)
+}
+
+/// A reusable MAP_READ buffer for small, frequent readbacks.
+pub struct Staging {
+    buf: wgpu::Buffer,
+}
+
+impl Staging {
+    pub fn new(gpu: &Gpu, bytes: u64) -> Staging {
+        Staging {
+            buf: gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("staging"),
+                size: bytes.max(4).next_multiple_of(4),
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+        }
+    }
+    pub fn buffer(&self) -> &wgpu::Buffer {
+        &self.buf
+    }
+    /// Waits for the GPU and returns the first `bytes` as `T`.
+    pub fn read<T: Pod>(&self, gpu: &Gpu, bytes: u64) -> Vec<T> {
+        map_read(gpu, &self.buf, bytes.next_multiple_of(4))
+    }
 }

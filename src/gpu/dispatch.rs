@@ -7,6 +7,18 @@ pub const WORKGROUP_SIZE: u32 = 64;
 /// elements one workgroup of the prefix scan handles.
 pub const REDUCE_WORKGROUP_SIZE: u32 = 256;
 
+/// Elements each thread of a reduction kernel folds before the workgroup combines them: fewer
+/// workgroups, so fewer barriers (costly on CPU adapters). `RSPAN` in WGSL.
+pub const REDUCE_SPAN: u32 = 8;
+
+/// Elements one workgroup of a reduction kernel covers.
+pub const REDUCE_BLOCK: u32 = REDUCE_WORKGROUP_SIZE * REDUCE_SPAN;
+
+/// Partials a reduction over `n` elements writes (one per workgroup).
+pub fn reduce_groups(n: u32) -> u32 {
+    n.div_ceil(REDUCE_BLOCK).max(1)
+}
+
 /// Workgroup counts (x, y) that cover `items` threads of `wg_size`, split over two dimensions
 /// when one would exceed the adapter's per-dimension limit. Shaders recover the linear index as
 /// `gid.x + gid.y * num_workgroups.x * wg_size`.

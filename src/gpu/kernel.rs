@@ -48,22 +48,53 @@ pub fn parse_and_validate(stage: &str) -> Result<wgpu::naga::Module, String> {
     Ok(module)
 }
 
-/// The resource globals the entry point `main` (and the functions it calls) uses.
+/// The resource globals the entry point `main` uses, directly or through the functions it
+/// calls: exactly the bindings wgpu's automatic layout will hold.
 fn used_slots(module: &wgpu::naga::Module) -> Vec<BindingSlot> {
-    use wgpu::naga::Expression;
-    let mut used = std::collections::BTreeSet::new();
-    let mut scan = |f: &wgpu::naga::Function| {
+    use std::collections::BTreeSet;
+    use wgpu::naga::{Block, Expression, Function, Handle, Statement};
+    fn calls(block: &Block, out: &mut Vec<Handle<Function>>) {
+        for st in block.iter() {
+            match st {
+                Statement::Call { function, .. } => out.push(*function),
+                Statement::Block(b) => calls(b, out),
+                Statement::If { accept, reject, .. } => {
+                    calls(accept, out);
+                    calls(reject, out);
+                }
+                Statement::Loop {
+                    body, continuing, ..
+                } => {
+                    calls(body, out);
+                    calls(continuing, out);
+                }
+                Statement::Switch { cases, .. } => {
+                    for c in cases {
+                        calls(&c.body, out);
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    let ep = module.entry_points.iter().find(|e| e.name == "main");
+    let Some(ep) = ep else { return Vec::new() };
+    let mut used = BTreeSet::new();
+    let mut seen = BTreeSet::new();
+    let mut stack: Vec<&Function> = vec![&ep.function];
+    while let Some(f) = stack.pop() {
         for (_, e) in f.expressions.iter() {
             if let Expression::GlobalVariable(h) = e {
                 used.insert(*h);
             }
         }
-    };
-    for ep in &module.entry_points {
-        scan(&ep.function);
-    }
-    for (_, f) in module.functions.iter() {
-        scan(f);
+        let mut called = Vec::new();
+        calls(&f.body, &mut called);
+        for h in called {
+            if seen.insert(h) {
+                stack.push(&module.functions[h]);
+            }
+        }
     }
     module
         .global_variables
@@ -119,17 +150,10 @@ impl Kernel {
         }
     }
 
-    /// Bind groups for every group the shader uses, from (name, resource) pairs. Every binding the
-    /// shader uses must be named; naming one it does not use is an error too.
+    /// Bind groups for every group the shader uses, from a pool of (name, resource) pairs:
+    /// each binding the shader uses takes the resource of its name; others in the pool are
+    /// ignored. A binding with no resource in the pool is a programming error.
     pub fn bind(&self, gpu: &Gpu, resources: &[(&str, Res)]) -> Bindings {
-        for (n, _) in resources {
-            assert!(
-                self.slots.iter().any(|s| s.name == *n),
-                "kernel {}: no binding named {n:?} (it has {:?})",
-                self.name,
-                self.slots.iter().map(|s| &s.name).collect::<Vec<_>>()
-            );
-        }
         let mut groups: BTreeMap<u32, Vec<wgpu::BindGroupEntry>> = BTreeMap::new();
         for s in &self.slots {
             let res = resources
@@ -145,10 +169,13 @@ impl Kernel {
                     size: std::num::NonZeroU64::new(size),
                 }),
             };
-            groups.entry(s.group).or_default().push(wgpu::BindGroupEntry {
-                binding: s.binding,
-                resource,
-            });
+            groups
+                .entry(s.group)
+                .or_default()
+                .push(wgpu::BindGroupEntry {
+                    binding: s.binding,
+                    resource,
+                });
         }
         let groups = groups
             .into_iter()

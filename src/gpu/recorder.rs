@@ -134,8 +134,23 @@ impl<'g> Recorder<'g> {
         self.dispatch_groups(kernel, bindings, (x, y, 1));
     }
 
+    /// Dispatches a reduction kernel over `items` elements: one workgroup per REDUCE_BLOCK.
+    pub fn dispatch_reduce(&mut self, kernel: &Kernel, bindings: &Bindings, items: u32) {
+        let (x, y) = super::dispatch::workgroups(
+            super::dispatch::reduce_groups(items),
+            1,
+            self.gpu.limits.max_compute_workgroups_per_dimension,
+        );
+        self.dispatch_groups(kernel, bindings, (x, y, 1));
+    }
+
     /// Dispatches `kernel` with explicit workgroup counts.
-    pub fn dispatch_groups(&mut self, kernel: &Kernel, bindings: &Bindings, groups: (u32, u32, u32)) {
+    pub fn dispatch_groups(
+        &mut self,
+        kernel: &Kernel,
+        bindings: &Bindings,
+        groups: (u32, u32, u32),
+    ) {
         let slot = self.labels.len() as u32;
         let timestamp_writes = match self.timer.and_then(|t| t.timing.as_ref()) {
             Some(t) if 2 * slot + 1 < MAX_QUERIES => {
@@ -148,10 +163,12 @@ impl<'g> Recorder<'g> {
             }
             _ => None,
         };
-        let mut pass = self.encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some(&kernel.name),
-            timestamp_writes,
-        });
+        let mut pass = self
+            .encoder
+            .begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some(&kernel.name),
+                timestamp_writes,
+            });
         pass.set_pipeline(kernel.pipeline());
         for (g, bg) in &bindings.groups {
             pass.set_bind_group(*g, bg, &[]);
@@ -165,7 +182,14 @@ impl<'g> Recorder<'g> {
         }
     }
 
-    pub fn copy_range(&mut self, src: &wgpu::Buffer, so: u64, dst: &wgpu::Buffer, d_o: u64, bytes: u64) {
+    pub fn copy_range(
+        &mut self,
+        src: &wgpu::Buffer,
+        so: u64,
+        dst: &wgpu::Buffer,
+        d_o: u64,
+        bytes: u64,
+    ) {
         if bytes > 0 {
             self.encoder.copy_buffer_to_buffer(src, so, dst, d_o, bytes);
         }

@@ -59,12 +59,20 @@ impl Scan {
             let input = levels.last().map_or(data, |l| &l.sums);
             let b = k.blocks.bind(
                 gpu,
-                &[("sp", (&uniform).into()), ("data", input.into()), ("block_sums", (&sums).into())],
+                &[
+                    ("sp", (&uniform).into()),
+                    ("data", input.into()),
+                    ("block_sums", (&sums).into()),
+                ],
             );
             let add = (blocks > 1).then(|| {
                 k.add.bind(
                     gpu,
-                    &[("sp", (&uniform).into()), ("data", input.into()), ("block_sums", (&sums).into())],
+                    &[
+                        ("sp", (&uniform).into()),
+                        ("data", input.into()),
+                        ("block_sums", (&sums).into()),
+                    ],
                 )
             });
             levels.push(Level {

@@ -4,7 +4,7 @@
 //! once, in the order written (shared files may import others). The composer also prepends the
 //! constants that Rust and WGSL must agree on, so they are written only here.
 
-use super::dispatch::{REDUCE_WORKGROUP_SIZE, WORKGROUP_SIZE};
+use super::dispatch::{REDUCE_SPAN, REDUCE_WORKGROUP_SIZE, WORKGROUP_SIZE};
 
 macro_rules! sources {
     ($($name:literal),* $(,)?) => {
@@ -20,6 +20,14 @@ pub const SOURCES: &[(&str, &str)] = sources![
     "shared/kernel",
     "shared/scan",
     "shared/chunk",
+    "shared/flags",
+    "shared/material",
+    "shared/reduce",
+    "shared/fold",
+    "shared/kahan",
+    "shared/heat",
+    "shared/solver",
+    "shared/correction",
     "scan_blocks",
     "scan_add",
     "cells_count",
@@ -28,6 +36,25 @@ pub const SOURCES: &[(&str, &str)] = sources![
     "gather",
     "neighbours",
     "density_list",
+    "probes",
+    "heat_moments",
+    "heat_geometry",
+    "heat_state",
+    "heat_coefficients",
+    "beam_mass",
+    "heat_ledger",
+    "heat_update",
+    "heat_exchange",
+    "heat_finish",
+    "audit",
+    "cg_init",
+    "cg_reduce",
+    "cg_spmv",
+    "cg_dot",
+    "cg_update",
+    "cg_direction",
+    "jacobi_sweep",
+    "jacobi_norm",
 ];
 
 fn source(name: &str) -> Option<&'static str> {
@@ -37,7 +64,7 @@ fn source(name: &str) -> Option<&'static str> {
 /// The full WGSL text of a stage, with its imports resolved.
 pub fn compose(stage: &str) -> String {
     let mut out = format!(
-        "// composed by ebweld from shaders/{stage}.wgsl\nconst WG: u32 = {WORKGROUP_SIZE}u;\nconst RWG: u32 = {REDUCE_WORKGROUP_SIZE}u;\n"
+        "// composed by ebweld from shaders/{stage}.wgsl\nconst WG: u32 = {WORKGROUP_SIZE}u;\nconst RWG: u32 = {REDUCE_WORKGROUP_SIZE}u;\nconst RSPAN: u32 = {REDUCE_SPAN}u;\n"
     );
     let mut seen = Vec::new();
     append(stage, &mut out, &mut seen);

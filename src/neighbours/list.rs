@@ -56,6 +56,15 @@ impl PairBindings {
     pub fn is_stale(&self, list: &NeighbourList) -> bool {
         self.generation != list.generation
     }
+    /// Dispatches a reduction kernel once per chunk (RWG * RSPAN particles a workgroup).
+    pub fn record_reduce(&self, rec: &mut Recorder, kernel: &Kernel) {
+        for (b, count) in &self.per_chunk {
+            if *count > 0 {
+                rec.dispatch_reduce(kernel, b, *count);
+            }
+        }
+    }
+
     /// Dispatches `kernel` once per chunk, one thread per particle.
     pub fn record(&self, rec: &mut Recorder, kernel: &Kernel) {
         for (b, count) in &self.per_chunk {
@@ -137,7 +146,9 @@ impl NeighbourList {
         let count = gpu.kernel("neighbours", &[("FILL", 0.0)]);
         let fill = gpu.kernel("neighbours", &[("FILL", 1.0)]);
         let whole = chunk(gpu, 0, n, 0, 0);
-        let count_b = bind_count(gpu, &count, params, pos, cell_start, &offsets, &whole, &list);
+        let count_b = bind_count(
+            gpu, &count, params, pos, cell_start, &offsets, &whole, &list,
+        );
         NeighbourList {
             n,
             offsets,
@@ -218,12 +229,20 @@ impl NeighbourList {
             let mut first = 0usize;
             while first < self.n as usize {
                 let base = offsets[first] as u64 / align * align;
-                let mut end = first + 1;
-                while end < self.n as usize && offsets[end + 1] as u64 - base <= max {
-                    end += 1;
+                // Chunks start on whole reduction blocks, so reduction kernels over pairs
+                // write their partials without overlap.
+                let block = crate::gpu::dispatch::REDUCE_BLOCK as usize;
+                let mut end = (first + block).min(self.n as usize);
+                while end < self.n as usize
+                    && offsets[(end + block).min(self.n as usize)] as u64 - base <= max
+                {
+                    end = (end + block).min(self.n as usize);
                 }
                 let entries = offsets[end] as u64 - base;
-                assert!(entries <= max, "one particle's neighbours exceed a storage binding");
+                assert!(
+                    entries <= max,
+                    "one particle's neighbours exceed a storage binding"
+                );
                 want.push((first as u32, (end - first) as u32, base, entries));
                 first = end;
             }
@@ -285,6 +304,11 @@ impl NeighbourList {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(super::ChunkParams, "density_list", "Chunk", [first, count, base]);
+        crate::assert_wgsl_layout!(
+            super::ChunkParams,
+            "density_list",
+            "Chunk",
+            [first, count, base]
+        );
     }
 }

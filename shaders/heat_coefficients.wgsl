@@ -1,0 +1,85 @@
+// The linear system of one nonlinear pass of the implicit heat step, for the temperature
+// change x over the step (backward Euler on the enthalpy form, eq. 5 of the seed):
+//   (m_i c_i + sum_j G_ij) x_i - sum_j G_ij x_j = b_i,
+//   b_i = -m_i (H_i - H_i^n) + dt Q_i + sum_j G_ij (T_j - T_i),
+// with G_ij = dt chi_ij geo_ij (geo from heat_geometry.wgsl; chi_ij the seed's modified
+// harmonic mean of conductivities). The matrix is symmetric and each pair's fluxes are
+// opposite, so energy is conserved. A fixed-temperature neighbour moves to the right-hand side.
+// system[i] = (diagonal, b_i, sum over fixed neighbours of G, of G T_b); coef[k] = G of entry k
+// (0 for fixed and removed neighbours).
+#import index
+#import cells
+#import chunk
+#import flags
+#import material
+#import heat
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read> thermal: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read> enthalpy: array<vec2<f32>>;
+@group(0) @binding(7) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(8) var<storage, read> sim: SimState;
+@group(0) @binding(9) var<storage, read_write> system: array<vec4<f32>>;
+@group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
+@group(1) @binding(2) var<storage, read_write> coef: array<f32>;
+@group(1) @binding(3) var<storage, read> geo: array<f32>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let t = thread_index(gid, nwg);
+    if (t >= chunk.count) {
+        return;
+    }
+    let i = chunk.first + t;
+    let a = nbr_offset[i] - chunk.base;
+    let b = nbr_offset[i + 1u] - chunk.base;
+    let inf = info[i];
+    if (has(inf, FIXED) || has(inf, REMOVED)) {
+        for (var k = a; k < b; k = k + 1u) {
+            coef[k] = 0.0;
+        }
+        system[i] = vec4<f32>(1.0, 0.0, 0.0, 0.0);
+        return;
+    }
+    let dt = sim.dt_heat;
+    let ti = thermal[i];
+    let mi = materials[material_of(inf)];
+    let mass = pos[i].w;
+    var diag = mass * ti.y;
+    var flux = 0.0;
+    var g_fixed = 0.0;
+    var gt_fixed = 0.0;
+    for (var k = a; k < b; k = k + 1u) {
+        let j = entry_index(nbr_list[k]);
+        let infj = info[j];
+        if (has(infj, REMOVED)) {
+            coef[k] = 0.0;
+            continue;
+        }
+        let tj = thermal[j];
+        // Most neighbours share the particle's material: load another only when needed.
+        var mj = mi;
+        if (material_of(infj) != material_of(inf)) {
+            mj = materials[material_of(infj)];
+        }
+        let g = dt * geo[k] * pair_conductivity(mi, ti.x, ti.z, mj, tj.x, tj.z);
+        if (has(infj, FIXED)) {
+            g_fixed = g_fixed + g;
+            gt_fixed = gt_fixed + g * tj.x;
+            coef[k] = 0.0;
+        } else {
+            coef[k] = g;
+        }
+        diag = diag + g;
+        flux = flux + g * (tj.x - ti.x);
+    }
+    var q = 0.0;
+    let pi = pos[i];
+    if (sim.beam_mass > 0.0 && in_cone(pi.xyz, sim.beam_x)) {
+        q = sim.beam_power * mass / sim.beam_mass;
+    }
+    let h = enthalpy[i];
+    let rhs = -mass * (h.x - h.y) + dt * q + flux;
+    system[i] = vec4<f32>(diag, rhs, g_fixed, gt_fixed);
+}

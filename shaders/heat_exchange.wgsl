@@ -1,0 +1,52 @@
+// After the last pass of a heat step: the energy each fixed-temperature particle gave its free
+// neighbours over the step, G (T_fixed - T_new), with G as in heat_coefficients.wgsl, added to
+// its running total (a Kahan pair), so outputs can say how much heat each such body supplied.
+#import index
+#import cells
+#import chunk
+#import flags
+#import material
+#import heat
+#import kahan
+
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read> thermal: array<vec4<f32>>;
+@group(0) @binding(7) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(8) var<storage, read> sim: SimState;
+@group(0) @binding(10) var<storage, read> x: array<f32>;
+@group(0) @binding(11) var<storage, read_write> exchange: array<vec2<f32>>;
+@group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
+@group(1) @binding(3) var<storage, read> geo: array<f32>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let t = thread_index(gid, nwg);
+    if (t >= chunk.count) {
+        return;
+    }
+    let i = chunk.first + t;
+    let inf = info[i];
+    if (!has(inf, FIXED) || has(inf, REMOVED)) {
+        return;
+    }
+    let ti = thermal[i];
+    let mi = materials[material_of(inf)];
+    var e = 0.0;
+    let a = nbr_offset[i] - chunk.base;
+    let b = nbr_offset[i + 1u] - chunk.base;
+    for (var k = a; k < b; k = k + 1u) {
+        let j = entry_index(nbr_list[k]);
+        let infj = info[j];
+        if (has(infj, FIXED) || has(infj, REMOVED)) {
+            continue;
+        }
+        let tj = thermal[j];
+        var mj = mi;
+        if (material_of(infj) != material_of(inf)) {
+            mj = materials[material_of(infj)];
+        }
+        let g = sim.dt_heat * geo[k] * pair_conductivity(mj, tj.x, tj.z, mi, ti.x, ti.z);
+        e = e + g * (ti.x - (tj.x + x[j]));
+    }
+    exchange[i] = kahan_add(exchange[i], e);
+}

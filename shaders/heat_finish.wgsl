@@ -1,0 +1,64 @@
+// End of a heat step: temperatures from the final enthalpies, peak temperature, the fusion-zone
+// flag, and evaporation. With vapour = "remove" a particle past the end of boiling leaves;
+// partials book its energy above the initial state (x) and its mass (y). w: hottest particle.
+// The step's final H becomes the next step's starting value.
+#import index
+#import params
+#import flags
+#import material
+#import reduce
+#import heat
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> enthalpy: array<vec2<f32>>;
+@group(0) @binding(3) var<storage, read> enthalpy0: array<f32>;
+@group(0) @binding(4) var<storage, read_write> info: array<u32>;
+@group(0) @binding(5) var<storage, read_write> thermal: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read_write> peak: array<f32>;
+@group(0) @binding(7) var<storage, read_write> partials: array<vec4<f32>>;
+
+@compute @workgroup_size(RWG)
+fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
+        @builtin(num_workgroups) nwg: vec3<u32>) {
+    let g = group_index(wid, nwg);
+    var v = REDUCE_ZERO;
+    for (var e = 0u; e < RSPAN; e = e + 1u) {
+        let i = span_index(g, e, lid.x);
+        if (i < params.counts.x) {
+            var c = REDUCE_ZERO;
+            var inf = info[i];
+            if (!has(inf, REMOVED)) {
+                let m = materials[material_of(inf)];
+                let h = enthalpy[i].x;
+                // The next step starts from here.
+                enthalpy[i] = vec2<f32>(h, h);
+                var t: f32;
+                if (has(inf, FIXED)) {
+                    t = bodies[body_of(inf)].min.w;
+                    thermal[i] = vec4<f32>(t, 1.0, conductivity_at(m, t), 0.0);
+                } else {
+                    t = temperature_of(m, h);
+                    let f = liquid_fraction(m, h);
+                    thermal[i] = vec4<f32>(t, capacity_of(m, h), conductivity_of(m, h), f);
+                    if (f >= 0.5 && !has(inf, RIGID)) {
+                        inf = inf | FUSED;
+                    }
+                    if (heat.options.y == 0u && h >= h_boil_end(m) && !has(inf, RIGID)) {
+                        inf = inf | REMOVED;
+                        let mass = pos[i].w;
+                        c.x = mass * (h - enthalpy0[i]);
+                        c.y = mass;
+                    }
+                }
+                info[i] = inf;
+                peak[i] = max(peak[i], t);
+                c.w = t;
+            }
+            v = combine(v, c);
+        }
+    }
+    let total = workgroup_reduce(lid.x, v);
+    if (lid.x == 0u) {
+        partials[g] = total;
+    }
+}

@@ -1,0 +1,116 @@
+// Free-surface correction of the SPH Laplacian, per particle. The plain operator
+// sum_j K_ij (T_j - T_i) reproduces the conductivity only where the kernel support is full. We
+// scale each pair by c_ij = (e.A_i.e + e.A_j.e) / 2, e the pair direction, with the symmetric
+// tensor A_i chosen so that the particle's second moment, sum_j V_j (-F_ij) r r^T (e.A_i.e),
+// equals the identity (F = W'/r). A is found from a 6x6 system of fourth moments; where that
+// system is singular (too few neighbours) A stays the identity, i.e. no correction.
+// corr[2i] = (Axx, Ayy, Azz, Axy), corr[2i+1] = (Axz, Ayz, 0, 0).
+#import index
+#import cells
+#import chunk
+#import kernel
+#import flags
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(5) var<storage, read_write> corr: array<vec4<f32>>;
+@group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
+
+fn components(d: vec3<f32>) -> array<f32, 6> {
+    return array<f32, 6>(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z);
+}
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let t = thread_index(gid, nwg);
+    if (t >= chunk.count) {
+        return;
+    }
+    let i = chunk.first + t;
+    corr[2u * i] = vec4<f32>(1.0, 1.0, 1.0, 0.0);
+    corr[2u * i + 1u] = vec4<f32>(0.0);
+    if (has(info[i], REMOVED)) {
+        return;
+    }
+    let pi = pos[i].xyz;
+    let inv_h = params.sph.w;
+    // m[6 p + q] = sum_j w_j rr_p(d) rr_q(d) s_q / |d|^2, d = r / h (dimensionless), s_q = 1 on
+    // the diagonal components and 2 off it (e.A.e counts Axy twice).
+    var m: array<f32, 36>;
+    let a = nbr_offset[i] - chunk.base;
+    let b = nbr_offset[i + 1u] - chunk.base;
+    for (var k = a; k < b; k = k + 1u) {
+        let e = nbr_list[k];
+        let j = entry_index(e);
+        if (has(info[j], REMOVED)) {
+            continue;
+        }
+        let pj = pos[j];
+        let r = pi - (pj.xyz + entry_shift(e));
+        let len = length(r);
+        let vj = pj.w / vel[j].w;
+        let w = -vj * kernel_dw(len) / len;
+        let d = r * inv_h;
+        let rr = components(d);
+        let inv_d2 = 1.0 / dot(d, d);
+        for (var p = 0u; p < 6u; p = p + 1u) {
+            for (var q = 0u; q < 6u; q = q + 1u) {
+                var s = 1.0;
+                if (q >= 3u) { s = 2.0; }
+                m[6u * p + q] = m[6u * p + q] + w * rr[p] * rr[q] * s * inv_d2;
+            }
+        }
+    }
+    // With r = h d the condition reads m a = I / h^2.
+    var rhs = array<f32, 6>(1.0, 1.0, 1.0, 0.0, 0.0, 0.0);
+    for (var p = 0u; p < 3u; p = p + 1u) {
+        rhs[p] = inv_h * inv_h;
+    }
+    // Gaussian elimination with partial pivoting.
+    var scale = 0.0;
+    for (var p = 0u; p < 6u; p = p + 1u) {
+        scale = max(scale, abs(m[7u * p]));
+    }
+    if (scale <= 0.0) {
+        return;
+    }
+    for (var c = 0u; c < 6u; c = c + 1u) {
+        var piv = c;
+        for (var r = c + 1u; r < 6u; r = r + 1u) {
+            if (abs(m[6u * r + c]) > abs(m[6u * piv + c])) { piv = r; }
+        }
+        if (abs(m[6u * piv + c]) < 1e-5 * scale) {
+            return;
+        }
+        if (piv != c) {
+            for (var q = 0u; q < 6u; q = q + 1u) {
+                let tmp = m[6u * c + q];
+                m[6u * c + q] = m[6u * piv + q];
+                m[6u * piv + q] = tmp;
+            }
+            let tr = rhs[c];
+            rhs[c] = rhs[piv];
+            rhs[piv] = tr;
+        }
+        for (var r = c + 1u; r < 6u; r = r + 1u) {
+            let f = m[6u * r + c] / m[6u * c + c];
+            for (var q = c; q < 6u; q = q + 1u) {
+                m[6u * r + q] = m[6u * r + q] - f * m[6u * c + q];
+            }
+            rhs[r] = rhs[r] - f * rhs[c];
+        }
+    }
+    var x: array<f32, 6>;
+    for (var cc = 0u; cc < 6u; cc = cc + 1u) {
+        let c = 5u - cc;
+        var s = rhs[c];
+        for (var q = c + 1u; q < 6u; q = q + 1u) {
+            s = s - m[6u * c + q] * x[q];
+        }
+        x[c] = s / m[6u * c + c];
+    }
+    corr[2u * i] = vec4<f32>(x[0], x[1], x[2], x[3]);
+    corr[2u * i + 1u] = vec4<f32>(x[4], x[5], 0.0, 0.0);
+}

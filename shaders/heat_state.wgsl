@@ -1,0 +1,30 @@
+// Thermal state of every particle from its enthalpy: temperature, dH/dT (the linearisation's
+// heat capacity), conductivity and liquid fraction. Fixed particles are at their body's
+// temperature.
+#import index
+#import params
+#import flags
+#import material
+#import heat
+
+@group(0) @binding(1) var<storage, read> enthalpy: array<vec2<f32>>;
+@group(0) @binding(2) var<storage, read> info: array<u32>;
+@group(0) @binding(3) var<storage, read_write> thermal: array<vec4<f32>>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = thread_index(gid, nwg);
+    if (i >= params.counts.x) {
+        return;
+    }
+    let inf = info[i];
+    let m = materials[material_of(inf)];
+    let h = enthalpy[i].x;
+    if (has(inf, FIXED)) {
+        let tb = bodies[body_of(inf)].min.w;
+        thermal[i] = vec4<f32>(tb, 1.0, conductivity_at(m, tb), 0.0);
+        return;
+    }
+    thermal[i] = vec4<f32>(temperature_of(m, h), capacity_of(m, h), conductivity_of(m, h),
+                           liquid_fraction(m, h));
+}

@@ -1,0 +1,46 @@
+// After a linear solve: H += c x (the linearised enthalpy change), so that the energy of the
+// pass is exactly what the linear system moved. Partials: energy from fixed bodies over the step
+// (x) and the largest mismatch between T(H) and the solve's temperature (w), which decides
+// whether another nonlinear pass is needed.
+#import index
+#import params
+#import flags
+#import material
+#import reduce
+
+@group(0) @binding(1) var<storage, read_write> enthalpy: array<vec2<f32>>;
+@group(0) @binding(2) var<storage, read> info: array<u32>;
+@group(0) @binding(3) var<storage, read> thermal: array<vec4<f32>>;
+@group(0) @binding(4) var<storage, read> system: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read> x: array<f32>;
+@group(0) @binding(6) var<storage, read_write> partials: array<vec4<f32>>;
+
+@compute @workgroup_size(RWG)
+fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
+        @builtin(num_workgroups) nwg: vec3<u32>) {
+    let g = group_index(wid, nwg);
+    var v = vec4<f32>(0.0);
+    for (var e = 0u; e < RSPAN; e = e + 1u) {
+        let i = span_index(g, e, lid.x);
+        if (i < params.counts.x) {
+            var c = vec4<f32>(0.0);
+            let inf = info[i];
+            if (!has(inf, FIXED) && !has(inf, REMOVED)) {
+                let th = thermal[i];
+                let xi = x[i];
+                let ts = th.x + xi;
+                let h = enthalpy[i];
+                let hn = h.x + th.y * xi;
+                enthalpy[i] = vec2<f32>(hn, h.y);
+                let s = system[i];
+                c.x = s.w - s.z * ts;
+                c.w = abs(temperature_of(materials[material_of(inf)], hn) - ts);
+            }
+            v = combine(v, c);
+        }
+    }
+    let total = workgroup_reduce(lid.x, v);
+    if (lid.x == 0u) {
+        partials[g] = total;
+    }
+}

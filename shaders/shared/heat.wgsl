@@ -1,0 +1,91 @@
+// Structures of the heat solver (Rust: heat::gpu_types). Importing this file binds the heat
+// parameters at group 0 binding 22 and the body boxes at 23.
+
+struct HeatParams {
+    // x, y: beam axis at t = 0; z: surface the cone hangs from; w: absorption depth L (m).
+    // Positions are relative to the domain's minimum corner.
+    beam_origin: vec4<f32>,
+    // x: travel speed (m/s), y: spot radius R (m), z: absorbed power eta P (W), w: 1 with a beam
+    beam: vec4<f32>,
+    // x: the beam is off once its axis passes this x (m), y: or after this time (s)
+    beam_stop: vec4<f32>,
+    // x: relative residual tolerance squared of the linear solve
+    solver: vec4<f32>,
+    // x: iteration cap, y: vapour mode (0 remove, 1 gas), z: 1 if the heat step advances the clock
+    options: vec4<u32>,
+}
+
+// A body's box; min.w holds its fixed temperature (K), or a negative value if it has none.
+struct BodyBox {
+    min: vec4<f32>,
+    max: vec4<f32>,
+}
+
+// Simulation clock and energy ledger, on the GPU so no step needs a readback. Ledger entries
+// are Kahan pairs (sum, compensation).
+struct SimState {
+    time: f32,
+    time_c: f32,
+    dt_heat: f32,
+    dt_flow: f32,
+    heat_elapsed: f32,
+    step: u32,
+    halt: u32,
+    // mass of the particles in the beam cone this heat step (kg)
+    beam_mass: f32,
+    // power into the cone this heat step (W), averaged over the step
+    beam_power: f32,
+    // beam axis x at the middle of the step's beam-on time (m, domain-relative)
+    beam_x: f32,
+    _pad0: f32,
+    _pad1: f32,
+    absorbed: vec2<f32>,
+    transmitted: vec2<f32>,
+    boundary: vec2<f32>,
+    evaporated: vec2<f32>,
+    evaporated_mass: vec2<f32>,
+    _pad2: vec2<f32>,
+}
+
+@group(0) @binding(22) var<uniform> heat: HeatParams;
+@group(0) @binding(23) var<storage, read> bodies: array<BodyBox>;
+
+// Fraction of the step [t, t + dt] during which the beam is on.
+fn beam_on_fraction(t: f32, dt: f32) -> f32 {
+    if (heat.beam.w == 0.0 || dt <= 0.0) {
+        return 0.0;
+    }
+    var t_off = heat.beam_stop.y;
+    if (heat.beam.x > 0.0) {
+        t_off = min(t_off, (heat.beam_stop.x - heat.beam_origin.x) / heat.beam.x);
+    }
+    return clamp((t_off - t) / dt, 0.0, 1.0);
+}
+
+// Whether a point lies in the cone whose axis passes through (xc, beam_origin.y).
+fn in_cone(p: vec3<f32>, xc: f32) -> bool {
+    let l = heat.beam_origin.w;
+    let z = p.z - heat.beam_origin.z;
+    if (z > 0.0 || z < -l) {
+        return false;
+    }
+    let r = heat.beam.y * (l + z) / l;
+    let dx = p.x - xc;
+    let dy = p.y - heat.beam_origin.y;
+    return dx * dx + dy * dy <= r * r;
+}
+
+// Start of the time interval a heat step covers: the step advances the clock itself (heat
+// only) or catches up with flow steps that already did.
+fn step_start(time: f32, dt: f32) -> f32 {
+    if (heat.options.z == 1u) {
+        return time;
+    }
+    return time - dt;
+}
+
+// Beam axis x for the step starting at t: the middle of the part of the step the beam is on.
+fn beam_axis_at(t: f32, dt: f32) -> f32 {
+    let f = beam_on_fraction(t, dt);
+    return heat.beam_origin.x + heat.beam.x * (t + 0.5 * f * dt);
+}

@@ -1,0 +1,154 @@
+// Material properties on the GPU (Rust: heat::gpu_types::MaterialGpu). Importing this file binds
+// `materials` at group 0 binding 20 and `material_rows` at 21.
+//
+// Specific enthalpy H (J/kg) counts from 0 K with the first row's cp below it. Melting and
+// boiling are isothermal: between h_melt_start and + latent fusion the temperature is T_m.
+
+struct Material {
+    // x: first row in material_rows, y: number of rows
+    table: vec4<u32>,
+    // x: T_m (K), y: T_b (K), z: H at the start of melting, w: latent heat of fusion (J/kg)
+    melt: vec4<f32>,
+    // x: liquid cp, y: liquid conductivity, z: latent heat of vaporisation, w: H at boiling start
+    liquid: vec4<f32>,
+    // x: gas cp, y: gas conductivity, z: solid density, w: liquid density at T_m
+    gas: vec4<f32>,
+    // x: thermal slope A of the liquid density (kg/(m^3 K)), y: gas constant R/M (J/(kg K))
+    extra: vec4<f32>,
+}
+
+@group(0) @binding(20) var<storage, read> materials: array<Material>;
+// rows: T (K), cp (J/(kg K)), conductivity (W/(m K)), H at T (J/kg)
+@group(0) @binding(21) var<storage, read> material_rows: array<vec4<f32>>;
+
+// Apparent heat capacity used to linearise across a latent plateau: the latent heat spread
+// over this many kelvin.
+const PLATEAU_WIDTH: f32 = 1.0;
+
+fn h_melt_end(m: Material) -> f32 {
+    return m.melt.z + m.melt.w;
+}
+
+fn h_boil_end(m: Material) -> f32 {
+    return m.liquid.w + m.liquid.z;
+}
+
+fn solid_temperature(m: Material, h: f32) -> f32 {
+    let first = material_rows[m.table.x];
+    if (h <= first.w) {
+        return h / first.y;
+    }
+    let n = m.table.y;
+    for (var k = 1u; k < n; k = k + 1u) {
+        let b = material_rows[m.table.x + k];
+        if (h <= b.w) {
+            let a = material_rows[m.table.x + k - 1u];
+            let s = (b.y - a.y) / (b.x - a.x);
+            let dh = h - a.w;
+            return a.x + 2.0 * dh / (a.y + sqrt(max(a.y * a.y + 2.0 * s * dh, 0.0)));
+        }
+    }
+    let last = material_rows[m.table.x + n - 1u];
+    return last.x + (h - last.w) / last.y;
+}
+
+// Solid cp (x) and conductivity (y) at T: linear between rows, constant beyond.
+fn solid_props(m: Material, t: f32) -> vec2<f32> {
+    let first = material_rows[m.table.x];
+    if (t <= first.x) {
+        return first.yz;
+    }
+    let n = m.table.y;
+    for (var k = 1u; k < n; k = k + 1u) {
+        let b = material_rows[m.table.x + k];
+        if (t <= b.x) {
+            let a = material_rows[m.table.x + k - 1u];
+            let u = (t - a.x) / (b.x - a.x);
+            return mix(a.yz, b.yz, u);
+        }
+    }
+    return material_rows[m.table.x + n - 1u].yz;
+}
+
+fn temperature_of(m: Material, h: f32) -> f32 {
+    if (h >= h_boil_end(m)) {
+        return m.melt.y + (h - h_boil_end(m)) / m.gas.x;
+    }
+    if (h >= m.liquid.w) {
+        return m.melt.y;
+    }
+    if (h >= h_melt_end(m)) {
+        return m.melt.x + (h - h_melt_end(m)) / m.liquid.x;
+    }
+    if (h >= m.melt.z) {
+        return m.melt.x;
+    }
+    return solid_temperature(m, h);
+}
+
+fn liquid_fraction(m: Material, h: f32) -> f32 {
+    return clamp((h - m.melt.z) / m.melt.w, 0.0, 1.0);
+}
+
+// dH/dT at state H (J/(kg K)); on a latent plateau, the latent heat over PLATEAU_WIDTH.
+fn capacity_of(m: Material, h: f32) -> f32 {
+    if (h >= h_boil_end(m)) {
+        return m.gas.x;
+    }
+    if (h >= m.liquid.w) {
+        return m.liquid.z / PLATEAU_WIDTH;
+    }
+    if (h >= h_melt_end(m)) {
+        return m.liquid.x;
+    }
+    if (h >= m.melt.z) {
+        return m.melt.w / PLATEAU_WIDTH;
+    }
+    return solid_props(m, solid_temperature(m, h)).x;
+}
+
+// Conductivity of a particle in state H: by phase, blended by the fraction on a plateau.
+fn conductivity_of(m: Material, h: f32) -> f32 {
+    if (h >= h_boil_end(m)) {
+        return m.gas.y;
+    }
+    if (h >= m.liquid.w) {
+        let f = (h - m.liquid.w) / m.liquid.z;
+        return mix(m.liquid.y, m.gas.y, f);
+    }
+    if (h >= h_melt_end(m)) {
+        return m.liquid.y;
+    }
+    if (h >= m.melt.z) {
+        let f = (h - m.melt.z) / m.melt.w;
+        return mix(solid_props(m, m.melt.x).y, m.liquid.y, f);
+    }
+    return solid_props(m, solid_temperature(m, h)).y;
+}
+
+// Conductivity of the material at temperature T (the seed's chi(T)), by phase.
+fn conductivity_at(m: Material, t: f32) -> f32 {
+    if (t > m.melt.y) {
+        return m.gas.y;
+    }
+    if (t > m.melt.x) {
+        return m.liquid.y;
+    }
+    return solid_props(m, t).y;
+}
+
+// The seed's modified harmonic mean of two particles' conductivities, with T_ij their mean
+// temperature: a_i = chi_i(T_i) + chi_i(T_ij); chi_ij = a_i a_j / (a_i + a_j). Arguments: each
+// particle's material, temperature and own conductivity.
+fn pair_conductivity(mi: Material, ti: f32, ki: f32, mj: Material, tj: f32, kj: f32) -> f32 {
+    let tij = 0.5 * (ti + tj);
+    var ai = ki + ki;
+    if (tij != ti) {
+        ai = ki + conductivity_at(mi, tij);
+    }
+    var aj = kj + kj;
+    if (tij != tj) {
+        aj = kj + conductivity_at(mj, tij);
+    }
+    return ai * aj / (ai + aj);
+}

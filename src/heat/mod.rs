@@ -1,0 +1,9 @@
+//! Implicit SPH heat conduction with latent heat, on the GPU (seed eq. 5, backward Euler on the
+//! enthalpy form).
+
+pub mod gpu_types;
+pub mod solver;
+pub mod state;
+
+pub use solver::{HeatSolver, StepStats};
+pub use state::ParticleState;

@@ -1,0 +1,435 @@
+//! The implicit heat step on the GPU: the beam, a few nonlinear (Picard) passes of a linear
+//! solve for the temperature change, the enthalpy update, and the ledger.
+//!
+//! Each pass linearises H(T) about the current state (Voller and Swaminathan's scheme): it
+//! solves (m c + dt L) x = b for the temperature change x, then sets H += c x, so the energy
+//! a pass moves is exactly what the symmetric system moved: energy is conserved whatever the
+//! number of passes, and a step may cross a whole latent plateau. Passes repeat until T(H)
+//! agrees with the solved temperature to `PASS_TOLERANCE_K`.
+
+use super::gpu_types::{self, BodyBox, HeatParams, SimState, Solver};
+use super::state::ParticleState;
+use crate::case::{spec::HeatSolver as Kind, spec::Vapour, Case};
+use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
+use crate::neighbours::{list::PairBindings, Neighbours};
+use bytemuck::bytes_of;
+use std::rc::Rc;
+
+/// Passes stop when T(H) and the solved temperature agree to this (K).
+pub const PASS_TOLERANCE_K: f32 = 0.01;
+
+/// CG/Jacobi iterations recorded per submission before the solver state is read back.
+const BATCH: u32 = 8;
+
+#[derive(Debug, Clone, Copy, Default)]
+pub struct StepStats {
+    /// linear-solver iterations over all passes
+    pub iterations: u32,
+    pub passes: u32,
+    /// |T(H) - solved T| after the last pass (K)
+    pub mismatch: f32,
+    /// relative residual of the last linear solve
+    pub residual: f32,
+}
+
+struct Kernels {
+    moments: Rc<Kernel>,
+    geometry: Rc<Kernel>,
+    state: Rc<Kernel>,
+    coefficients: Rc<Kernel>,
+    beam_mass: Rc<Kernel>,
+    ledger: [Rc<Kernel>; 3],
+    update: Rc<Kernel>,
+    exchange: Rc<Kernel>,
+    finish: Rc<Kernel>,
+    cg_init: Rc<Kernel>,
+    cg_reduce: [Rc<Kernel>; 4],
+    spmv: Rc<Kernel>,
+    dot: Rc<Kernel>,
+    cg_update: Rc<Kernel>,
+    direction: Rc<Kernel>,
+    jacobi_sweep: Rc<Kernel>,
+    jacobi_norm: Rc<Kernel>,
+}
+
+struct Bound {
+    state: Bindings,
+    beam_mass: Bindings,
+    ledger: [Bindings; 3],
+    update: Bindings,
+    finish: Bindings,
+    cg_init: Bindings,
+    cg_reduce: [Bindings; 4],
+    dot: Bindings,
+    cg_update: Bindings,
+    direction: Bindings,
+    jacobi_norm: Bindings,
+    moments: PairBindings,
+    geometry: PairBindings,
+    coefficients: PairBindings,
+    spmv: PairBindings,
+    jacobi_sweep: PairBindings,
+    exchange: PairBindings,
+}
+
+pub struct HeatSolver {
+    n: u32,
+    kind: Kind,
+    max_iterations: u32,
+    max_passes: u32,
+    /// true when heat steps advance the clock (no flow)
+    owns_clock: bool,
+    pub sim: wgpu::Buffer,
+    pub solver: wgpu::Buffer,
+    pub heat_params: wgpu::Buffer,
+    pub bodies: wgpu::Buffer,
+    pub materials: wgpu::Buffer,
+    pub material_rows: wgpu::Buffer,
+    pub partials: wgpu::Buffer,
+    n_partials: u32,
+    x: wgpu::Buffer,
+    r: wgpu::Buffer,
+    z: wgpu::Buffer,
+    p: wgpu::Buffer,
+    q: wgpu::Buffer,
+    pub system: wgpu::Buffer,
+    coef: wgpu::Buffer,
+    /// geometric part of each pair's conductance (see heat_geometry.wgsl)
+    geo: wgpu::Buffer,
+    k: Kernels,
+    b: Option<Bound>,
+    solver_staging: Staging,
+    partial_staging: Staging,
+    last_iterations: u32,
+}
+
+/// The heat parameters of a case (positions relative to the domain minimum).
+pub fn heat_params(case: &Case, owns_clock: bool) -> HeatParams {
+    let o = case.domain_min;
+    let n = &case.spec.numerics;
+    let mut p = HeatParams {
+        solver: [(n.tolerance * n.tolerance) as f32, 0.0, 0.0, 0.0],
+        options: [
+            n.max_iterations,
+            (case.spec.physics.vapour == Vapour::Gas) as u32,
+            owns_clock as u32,
+            0,
+        ],
+        beam_stop: [f32::MAX, f32::MAX, 0.0, 0.0],
+        ..Default::default()
+    };
+    if let Some(b) = case.beam() {
+        let surface = b.surface_z.unwrap_or_else(|| case.top());
+        p.beam_origin = [
+            (b.start[0] - o[0]) as f32,
+            (b.start[1] - o[1]) as f32,
+            (surface - o[2]) as f32,
+            b.depth as f32,
+        ];
+        p.beam = [
+            b.speed as f32,
+            b.spot_radius as f32,
+            (b.power * b.efficiency) as f32,
+            1.0,
+        ];
+        if let Some(x) = b.stop_x {
+            p.beam_stop[0] = (x - o[0]) as f32;
+        }
+        if let Some(t) = b.stop_time {
+            p.beam_stop[1] = t as f32;
+        }
+    }
+    p
+}
+
+/// Body boxes relative to the domain minimum; min.w = fixed temperature or -1.
+pub fn body_boxes(case: &Case) -> Vec<BodyBox> {
+    let o = case.domain_min;
+    case.bodies
+        .iter()
+        .map(|b| {
+            let rel = |v: [f64; 3]| [0, 1, 2].map(|a| (v[a] - o[a]) as f32);
+            let lo = rel(b.min);
+            let hi = rel(b.max);
+            BodyBox {
+                min: [
+                    lo[0],
+                    lo[1],
+                    lo[2],
+                    b.fixed_temperature.unwrap_or(-1.0) as f32,
+                ],
+                max: [hi[0], hi[1], hi[2], 0.0],
+            }
+        })
+        .collect()
+}
+
+impl HeatSolver {
+    pub fn new(gpu: &Gpu, case: &Case, n: u32, owns_clock: bool) -> HeatSolver {
+        let (mats, rows) = gpu_types::materials_gpu(&case.materials);
+        let n_partials = crate::gpu::dispatch::reduce_groups(n);
+        let vec = |label: &str| buffer::storage_zeroed(gpu, label, n as u64 * 4);
+        let sim = buffer::storage_init(gpu, "sim state", &[SimState::default()]);
+        let k = Kernels {
+            moments: gpu.kernel("heat_moments", &[]),
+            geometry: gpu.kernel("heat_geometry", &[]),
+            state: gpu.kernel("heat_state", &[]),
+            coefficients: gpu.kernel("heat_coefficients", &[]),
+            beam_mass: gpu.kernel("beam_mass", &[]),
+            ledger: [0.0, 1.0, 2.0].map(|m| gpu.kernel("heat_ledger", &[("MODE", m)])),
+            update: gpu.kernel("heat_update", &[]),
+            exchange: gpu.kernel("heat_exchange", &[]),
+            finish: gpu.kernel("heat_finish", &[]),
+            cg_init: gpu.kernel("cg_init", &[]),
+            cg_reduce: [0.0, 1.0, 2.0, 3.0].map(|m| gpu.kernel("cg_reduce", &[("MODE", m)])),
+            spmv: gpu.kernel("cg_spmv", &[]),
+            dot: gpu.kernel("cg_dot", &[]),
+            cg_update: gpu.kernel("cg_update", &[]),
+            direction: gpu.kernel("cg_direction", &[]),
+            jacobi_sweep: gpu.kernel("jacobi_sweep", &[]),
+            jacobi_norm: gpu.kernel("jacobi_norm", &[]),
+        };
+        HeatSolver {
+            n,
+            kind: case.spec.numerics.heat_solver,
+            max_iterations: case.spec.numerics.max_iterations,
+            max_passes: case.spec.numerics.nonlinear_passes,
+            owns_clock,
+            sim,
+            solver: buffer::storage_init(gpu, "solver", &[Solver::default()]),
+            heat_params: buffer::uniform(gpu, "heat params", &heat_params(case, owns_clock)),
+            bodies: buffer::storage_init(gpu, "bodies", &body_boxes(case)),
+            materials: buffer::storage_init(gpu, "materials", &mats),
+            material_rows: buffer::storage_init(gpu, "material rows", &rows),
+            partials: buffer::storage_zeroed(gpu, "partials", n_partials as u64 * 16),
+            n_partials,
+            x: vec("cg x"),
+            r: vec("cg r"),
+            z: vec("cg z"),
+            p: vec("cg p"),
+            q: vec("cg q"),
+            system: buffer::storage_zeroed(gpu, "heat system", n as u64 * 16),
+            coef: buffer::storage_zeroed(gpu, "heat coef", 4),
+            geo: buffer::storage_zeroed(gpu, "heat geo", 4),
+            k,
+            b: None,
+            solver_staging: Staging::new(gpu, std::mem::size_of::<Solver>() as u64),
+            partial_staging: Staging::new(gpu, n_partials as u64 * 16),
+            last_iterations: BATCH,
+        }
+    }
+
+    /// Every named resource the heat kernels use.
+    fn pool<'a>(
+        &'a self,
+        st: &'a ParticleState,
+        nb: &'a Neighbours,
+    ) -> Vec<(&'static str, Res<'a>)> {
+        vec![
+            ("params", (&nb.params_buf).into()),
+            ("cell_start", (&nb.sort.cell_start).into()),
+            ("nbr_offset", (&nb.list.offsets).into()),
+            ("materials", (&self.materials).into()),
+            ("material_rows", (&self.material_rows).into()),
+            ("heat", (&self.heat_params).into()),
+            ("bodies", (&self.bodies).into()),
+            ("sim", (&self.sim).into()),
+            ("solver", (&self.solver).into()),
+            ("partials", (&self.partials).into()),
+            ("system", (&self.system).into()),
+            ("x", (&self.x).into()),
+            ("r", (&self.r).into()),
+            ("z", (&self.z).into()),
+            ("x_next", (&self.z).into()),
+            ("p", (&self.p).into()),
+            ("q", (&self.q).into()),
+            ("pos", (&st.pos).into()),
+            ("vel", (&st.vel).into()),
+            ("enthalpy", (&st.enthalpy).into()),
+            ("enthalpy0", (&st.enthalpy0).into()),
+            ("info", (&st.info).into()),
+            ("thermal", (&st.thermal).into()),
+            ("peak", (&st.peak).into()),
+            ("corr", (&st.corr).into()),
+            ("exchange", (&st.exchange).into()),
+        ]
+    }
+
+    /// (Re)binds after the neighbour list changed; reallocates the per-pair coefficients.
+    fn refresh(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours) {
+        if let Some(b) = &self.b {
+            if !b.coefficients.is_stale(&nb.list) {
+                return;
+            }
+        }
+        let cap = nb.list.capacity();
+        if self.coef.size() < cap * 4 {
+            self.coef = buffer::storage_zeroed(gpu, "heat coef", cap * 4);
+            self.geo = buffer::storage_zeroed(gpu, "heat geo", cap * 4);
+        }
+        let pool = self.pool(st, nb);
+        let k = &self.k;
+        let one = |kern: &Kernel| kern.bind(gpu, &pool);
+        let per_pair = [("coef", &self.coef, 4u64), ("geo", &self.geo, 4u64)];
+        let b = Bound {
+            state: one(&k.state),
+            beam_mass: one(&k.beam_mass),
+            ledger: [one(&k.ledger[0]), one(&k.ledger[1]), one(&k.ledger[2])],
+            update: one(&k.update),
+            finish: one(&k.finish),
+            cg_init: one(&k.cg_init),
+            cg_reduce: [
+                one(&k.cg_reduce[0]),
+                one(&k.cg_reduce[1]),
+                one(&k.cg_reduce[2]),
+                one(&k.cg_reduce[3]),
+            ],
+            dot: one(&k.dot),
+            cg_update: one(&k.cg_update),
+            direction: one(&k.direction),
+            jacobi_norm: one(&k.jacobi_norm),
+            moments: nb.list.bind_pairs(gpu, &k.moments, &pool),
+            geometry: nb.list.bind_pairs_with(gpu, &k.geometry, &pool, &per_pair),
+            coefficients: nb
+                .list
+                .bind_pairs_with(gpu, &k.coefficients, &pool, &per_pair),
+            spmv: nb.list.bind_pairs_with(gpu, &k.spmv, &pool, &per_pair),
+            jacobi_sweep: nb
+                .list
+                .bind_pairs_with(gpu, &k.jacobi_sweep, &pool, &per_pair),
+            exchange: nb.list.bind_pairs_with(gpu, &k.exchange, &pool, &per_pair),
+        };
+        self.b = Some(b);
+    }
+
+    /// Computes the free-surface correction and the pairs' geometric conductances; needed
+    /// whenever particles moved or the neighbour list was rebuilt.
+    pub fn prepare(
+        &mut self,
+        gpu: &Gpu,
+        st: &ParticleState,
+        nb: &Neighbours,
+        timer: Option<&Timer>,
+    ) {
+        self.refresh(gpu, st, nb);
+        let b = self.b.as_ref().unwrap();
+        let mut rec = Recorder::new(gpu, timer);
+        b.moments.record(&mut rec, &self.k.moments);
+        b.geometry.record(&mut rec, &self.k.geometry);
+        rec.submit();
+    }
+
+    /// Sets the step length heat-only runs use (flow runs accumulate it on the GPU).
+    pub fn set_dt(&self, gpu: &Gpu, dt: f64) {
+        gpu.queue
+            .write_buffer(&self.sim, gpu_types::DT_HEAT_OFFSET, bytes_of(&(dt as f32)));
+    }
+
+    /// Records one linear solve after `cg_init`'s inputs are ready; returns (iterations,
+    /// relative residual). Submits `rec` and reads the solver state between batches.
+    fn solve<'g>(
+        &mut self,
+        gpu: &'g Gpu,
+        mut rec: Recorder<'g>,
+        timer: Option<&'g Timer>,
+    ) -> (u32, f32) {
+        let b = self.b.as_ref().unwrap();
+        let k = &self.k;
+        rec.dispatch_reduce(&k.cg_init, &b.cg_init, self.n);
+        rec.dispatch_groups(&k.cg_reduce[0], &b.cg_reduce[0], (1, 1, 1));
+        let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
+        let mut recorded = 0;
+        loop {
+            for _ in 0..batch {
+                match self.kind {
+                    Kind::Cg => {
+                        b.spmv.record(&mut rec, &k.spmv);
+                        rec.dispatch_reduce(&k.dot, &b.dot, self.n);
+                        rec.dispatch_groups(&k.cg_reduce[1], &b.cg_reduce[1], (1, 1, 1));
+                        rec.dispatch_reduce(&k.cg_update, &b.cg_update, self.n);
+                        rec.dispatch_groups(&k.cg_reduce[2], &b.cg_reduce[2], (1, 1, 1));
+                        rec.dispatch(&k.direction, &b.direction, self.n);
+                    }
+                    Kind::Jacobi => {
+                        b.jacobi_sweep.record(&mut rec, &k.jacobi_sweep);
+                        rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, self.n);
+                        rec.dispatch_groups(&k.cg_reduce[3], &b.cg_reduce[3], (1, 1, 1));
+                    }
+                }
+            }
+            recorded += batch;
+            let bytes = std::mem::size_of::<Solver>() as u64;
+            rec.copy(&self.solver, self.solver_staging.buffer(), bytes);
+            rec.submit();
+            let s: Solver = self.solver_staging.read::<Solver>(gpu, bytes)[0];
+            let residual = if s.rr0 > 0.0 {
+                (s.rr / s.rr0).max(0.0).sqrt()
+            } else {
+                0.0
+            };
+            if s.done != 0 || recorded >= self.max_iterations {
+                self.last_iterations = s.iter;
+                return (s.iter, residual);
+            }
+            batch = BATCH.min(self.max_iterations - recorded);
+            rec = Recorder::new(gpu, timer);
+        }
+    }
+
+    /// One heat step of the length last given to `set_dt` (or accumulated by the flow).
+    pub fn step<'g>(
+        &mut self,
+        gpu: &'g Gpu,
+        st: &ParticleState,
+        nb: &Neighbours,
+        timer: Option<&'g Timer>,
+    ) -> StepStats {
+        self.refresh(gpu, st, nb);
+        let mut stats = StepStats::default();
+        let mut rec = Recorder::new(gpu, timer);
+        {
+            let b = self.b.as_ref().unwrap();
+            rec.dispatch_reduce(&self.k.beam_mass, &b.beam_mass, self.n);
+            rec.dispatch_groups(&self.k.ledger[0], &b.ledger[0], (1, 1, 1));
+        }
+        for pass in 0..self.max_passes {
+            {
+                let b = self.b.as_ref().unwrap();
+                rec.dispatch(&self.k.state, &b.state, self.n);
+                b.coefficients.record(&mut rec, &self.k.coefficients);
+            }
+            let (iters, residual) = self.solve(gpu, rec, timer);
+            stats.iterations += iters;
+            stats.residual = residual;
+            stats.passes = pass + 1;
+            let b = self.b.as_ref().unwrap();
+            let mut r2 = Recorder::new(gpu, timer);
+            r2.dispatch_reduce(&self.k.update, &b.update, self.n);
+            let bytes = self.n_partials as u64 * 16;
+            r2.copy(&self.partials, self.partial_staging.buffer(), bytes);
+            r2.submit();
+            let parts: Vec<[f32; 4]> = self.partial_staging.read(gpu, bytes);
+            stats.mismatch = parts.iter().map(|p| p[3]).fold(0.0, f32::max);
+            rec = Recorder::new(gpu, timer);
+            if stats.mismatch <= PASS_TOLERANCE_K || pass + 1 == self.max_passes {
+                rec.dispatch_groups(&self.k.ledger[1], &b.ledger[1], (1, 1, 1));
+                b.exchange.record(&mut rec, &self.k.exchange);
+                break;
+            }
+        }
+        let b = self.b.as_ref().unwrap();
+        rec.dispatch_reduce(&self.k.finish, &b.finish, self.n);
+        rec.dispatch_groups(&self.k.ledger[2], &b.ledger[2], (1, 1, 1));
+        rec.submit();
+        stats
+    }
+
+    /// Reads the clock and ledger.
+    pub fn read_sim(&self, gpu: &Gpu) -> SimState {
+        buffer::read::<SimState>(gpu, &self.sim, 0, 1)[0]
+    }
+
+    pub fn owns_clock(&self) -> bool {
+        self.owns_clock
+    }
+}

@@ -1,0 +1,82 @@
+//! Per-particle GPU arrays shared by the solvers and the outputs.
+
+use crate::case::Case;
+use crate::gpu::{buffer, Gpu};
+use crate::particles::ParticleSet;
+
+pub struct ParticleState {
+    pub n: u32,
+    /// xyz (m, domain-relative), w = mass (kg)
+    pub pos: wgpu::Buffer,
+    /// xyz velocity (m/s), w = density (kg/m^3)
+    pub vel: wgpu::Buffer,
+    /// x: specific enthalpy H (J/kg), y: H at the start of the heat step
+    pub enthalpy: wgpu::Buffer,
+    /// initial H (J/kg), for the energy audit
+    pub enthalpy0: wgpu::Buffer,
+    /// flags | body << 8 | material << 16
+    pub info: wgpu::Buffer,
+    /// x: T (K), y: dH/dT (J/(kg K)), z: conductivity (W/(m K)), w: liquid fraction
+    pub thermal: wgpu::Buffer,
+    /// highest temperature reached (K)
+    pub peak: wgpu::Buffer,
+    /// fixed particles: energy given to free neighbours so far (J, Kahan pair)
+    pub exchange: wgpu::Buffer,
+    /// index in the input order, so outputs can undo the cell sort
+    pub id: wgpu::Buffer,
+    /// free-surface correction tensors, two vec4 per particle (not kept in cell order:
+    /// recomputed after every sort)
+    pub corr: wgpu::Buffer,
+}
+
+impl ParticleState {
+    pub fn upload(gpu: &Gpu, case: &Case, set: &ParticleSet) -> ParticleState {
+        let n = set.len() as u32;
+        let h: Vec<[f32; 2]> = set
+            .info
+            .iter()
+            .zip(&set.temperature)
+            .map(|(&info, &t)| {
+                let m = &case.materials
+                    [(info >> crate::particles::flags::MATERIAL_SHIFT & 0xff) as usize];
+                let h = m.enthalpy(t as f64) as f32;
+                [h, h]
+            })
+            .collect();
+        let h0: Vec<f32> = h.iter().map(|v| v[0]).collect();
+        let thermal: Vec<[f32; 4]> = set
+            .temperature
+            .iter()
+            .map(|&t| [t, 1.0, 1.0, 0.0])
+            .collect();
+        let ids: Vec<u32> = (0..n).collect();
+        ParticleState {
+            n,
+            pos: buffer::storage_init(gpu, "pos", &set.pos),
+            vel: buffer::storage_init(gpu, "vel", &set.vel),
+            enthalpy: buffer::storage_init(gpu, "enthalpy", &h),
+            enthalpy0: buffer::storage_init(gpu, "enthalpy0", &h0),
+            info: buffer::storage_init(gpu, "info", &set.info),
+            thermal: buffer::storage_init(gpu, "thermal", &thermal),
+            peak: buffer::storage_init(gpu, "peak", &set.temperature),
+            exchange: buffer::storage_zeroed(gpu, "exchange", n as u64 * 8),
+            id: buffer::storage_init(gpu, "id", &ids),
+            corr: buffer::storage_zeroed(gpu, "corr", n as u64 * 32),
+        }
+    }
+
+    /// The arrays the cell sort keeps in cell order, with their 32-bit words per particle.
+    pub fn reordered(&self) -> Vec<(&wgpu::Buffer, u32)> {
+        vec![
+            (&self.pos, 4),
+            (&self.vel, 4),
+            (&self.enthalpy, 2),
+            (&self.enthalpy0, 1),
+            (&self.info, 1),
+            (&self.thermal, 4),
+            (&self.peak, 1),
+            (&self.exchange, 2),
+            (&self.id, 1),
+        ]
+    }
+}

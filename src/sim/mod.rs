@@ -1,0 +1,233 @@
+//! A simulation: the case's particles on the GPU, the solvers it needs, and its time loop.
+
+pub mod probes;
+pub mod snapshot;
+pub mod summary;
+
+use crate::case::Case;
+use crate::error::{Error, Result};
+use crate::estimate;
+use crate::gpu::{buffer, Gpu, Kernel, Recorder, Res, Timer};
+use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState, StepStats};
+use crate::neighbours::{Grid, Neighbours};
+use crate::particles;
+pub use probes::Probes;
+pub use snapshot::Snapshot;
+use std::rc::Rc;
+
+/// Energy bookkeeping at one moment (J, kg).
+#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
+pub struct Energy {
+    pub absorbed_j: f64,
+    pub transmitted_j: f64,
+    pub enthalpy_change_j: f64,
+    pub boundary_j: f64,
+    pub evaporated_j: f64,
+    pub evaporated_mass_kg: f64,
+    /// |absorbed + boundary - enthalpy change - evaporated| / the largest of them
+    pub balance_rel_error: f64,
+}
+
+/// Whole-set reductions at an output.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Audit {
+    pub energy: Energy,
+    pub liquid_particles: u64,
+    pub fused_particles: u64,
+    pub peak_temperature: f64,
+}
+
+pub struct Simulation {
+    pub case: Case,
+    pub state: ParticleState,
+    pub nb: Neighbours,
+    pub heat: HeatSolver,
+    pub probes: Probes,
+    audit: Rc<Kernel>,
+    audit_b: crate::gpu::Bindings,
+    /// simulated time (s), as the CPU schedules it
+    pub time: f64,
+    pub steps: u64,
+    pub iterations_total: u64,
+    pub iterations_max: u32,
+    pub last_step: StepStats,
+}
+
+impl Simulation {
+    pub fn new(gpu: &Gpu, case: Case) -> Result<Simulation> {
+        if case.spec.physics.flow {
+            return Err(Error::Other(
+                "physics.flow = true is not supported by this build yet".into(),
+            ));
+        }
+        let set = particles::fill(&case);
+        let n = set.len() as u32;
+        let state = ParticleState::upload(gpu, &case, &set);
+        let grid = Grid::new(case.domain_length(), case.periodic, 2.0 * case.h)?;
+        let arrays = state.reordered();
+        let mut nb = Neighbours::new(gpu, grid, case.h, n, &state.pos, &arrays);
+        nb.rebuild(gpu, None);
+        let mut heat = HeatSolver::new(gpu, &case, n, true);
+        heat.prepare(gpu, &state, &nb, None);
+        let mut probes = Probes::new(gpu, &case);
+        let pool = pool(&state, &nb, &heat);
+        probes.bind(gpu, &pool);
+        let audit = gpu.kernel("audit", &[]);
+        let audit_b = audit.bind(gpu, &pool);
+        let mut sim = Simulation {
+            case,
+            state,
+            nb,
+            heat,
+            probes,
+            audit,
+            audit_b,
+            time: 0.0,
+            steps: 0,
+            iterations_total: 0,
+            iterations_max: 0,
+            last_step: StepStats::default(),
+        };
+        sim.sample_probes(gpu);
+        Ok(sim)
+    }
+
+    pub fn particles(&self) -> u32 {
+        self.state.n
+    }
+
+    /// The heat step this case takes (s).
+    pub fn heat_dt(&self) -> f64 {
+        estimate::heat_dt(&self.case)
+    }
+
+    /// One heat step of length dt.
+    pub fn step(&mut self, gpu: &Gpu, dt: f64, timer: Option<&Timer>) -> Result<StepStats> {
+        self.heat.set_dt(gpu, dt);
+        let s = self.heat.step(gpu, &self.state, &self.nb, timer);
+        self.time += dt;
+        self.steps += 1;
+        self.iterations_total += s.iterations as u64;
+        self.iterations_max = self.iterations_max.max(s.iterations);
+        self.last_step = s;
+        if !s.mismatch.is_finite() || !s.residual.is_finite() {
+            return Err(Error::Numerical(format!(
+                "the heat solve produced a non-finite temperature at t = {:.6e} s (step {})",
+                self.time, self.steps
+            )));
+        }
+        self.sample_probes(gpu);
+        Ok(s)
+    }
+
+    /// Steps until `t_end`, landing on it exactly; `each` is called after every step.
+    pub fn advance_to(
+        &mut self,
+        gpu: &Gpu,
+        t_end: f64,
+        timer: Option<&Timer>,
+        each: &mut dyn FnMut(&Simulation),
+    ) -> Result<()> {
+        let dt = self.heat_dt();
+        while self.time < t_end * (1.0 - 1e-12) - 1e-15 {
+            let left = t_end - self.time;
+            // Split what is left evenly rather than leave a sliver of a step.
+            let k = (left / dt * (1.0 - 1e-9)).ceil().max(1.0);
+            self.step(gpu, left / k, timer)?;
+            each(self);
+        }
+        Ok(())
+    }
+
+    fn sample_probes(&mut self, gpu: &Gpu) {
+        if self.probes.is_empty() {
+            return;
+        }
+        let mut rec = Recorder::new(gpu, None);
+        self.probes.record(&mut rec);
+        rec.submit();
+        let n = self.probes.series.len() as u64;
+        let v: Vec<f32> = buffer::read(gpu, &self.probes.values, 0, n);
+        let t = self.time;
+        self.probes.push(t, &v);
+    }
+
+    pub fn read_sim(&self, gpu: &Gpu) -> SimState {
+        self.heat.read_sim(gpu)
+    }
+
+    /// Energy balance and whole-set counts, reduced on the GPU, summed in f64 here.
+    pub fn audit(&self, gpu: &Gpu) -> Audit {
+        let mut rec = Recorder::new(gpu, None);
+        rec.dispatch_reduce(&self.audit, &self.audit_b, self.state.n);
+        rec.submit();
+        let parts: Vec<[f32; 4]> = buffer::read_all(gpu, &self.heat.partials);
+        let count = crate::gpu::dispatch::reduce_groups(self.state.n) as usize;
+        let mut a = Audit::default();
+        let mut stored = 0.0f64;
+        let mut peak = f64::NEG_INFINITY;
+        for p in &parts[..count] {
+            stored += p[0] as f64;
+            a.liquid_particles += p[1] as u64;
+            a.fused_particles += p[2] as u64;
+            peak = peak.max(p[3] as f64);
+        }
+        let s = self.read_sim(gpu);
+        let e = &mut a.energy;
+        e.absorbed_j = SimState::value(s.absorbed);
+        e.transmitted_j = SimState::value(s.transmitted);
+        e.boundary_j = SimState::value(s.boundary);
+        e.evaporated_j = SimState::value(s.evaporated);
+        e.evaporated_mass_kg = SimState::value(s.evaporated_mass);
+        e.enthalpy_change_j = stored;
+        let scale = e
+            .absorbed_j
+            .abs()
+            .max(e.boundary_j.abs())
+            .max(stored.abs())
+            .max(1e-300);
+        e.balance_rel_error = (e.absorbed_j + e.boundary_j - stored - e.evaporated_j).abs() / scale;
+        a.peak_temperature = peak;
+        a
+    }
+
+    /// Energy each body has given to the rest through its fixed temperature so far (J); zero
+    /// for bodies without one.
+    pub fn boundary_by_body(&self, gpu: &Gpu) -> Vec<f64> {
+        let n = self.state.n as u64;
+        let ex: Vec<[f32; 2]> = buffer::read(gpu, &self.state.exchange, 0, n);
+        let info: Vec<u32> = buffer::read(gpu, &self.state.info, 0, n);
+        let mut out = vec![0.0; self.case.bodies.len()];
+        for (e, inf) in ex.iter().zip(&info) {
+            if inf & particles::flags::FIXED != 0 {
+                let b = (inf >> particles::flags::BODY_SHIFT & 0xff) as usize;
+                out[b] += e[0] as f64 - e[1] as f64;
+            }
+        }
+        out
+    }
+
+    pub fn snapshot(&self, gpu: &Gpu) -> Snapshot {
+        Snapshot::read(gpu, &self.case, &self.state)
+    }
+}
+
+/// Named resources for kernels outside the heat solver.
+fn pool<'a>(
+    st: &'a ParticleState,
+    nb: &'a Neighbours,
+    heat: &'a HeatSolver,
+) -> Vec<(&'static str, Res<'a>)> {
+    vec![
+        ("params", (&nb.params_buf).into()),
+        ("cell_start", (&nb.sort.cell_start).into()),
+        ("pos", (&st.pos).into()),
+        ("vel", (&st.vel).into()),
+        ("info", (&st.info).into()),
+        ("thermal", (&st.thermal).into()),
+        ("enthalpy", (&st.enthalpy).into()),
+        ("enthalpy0", (&st.enthalpy0).into()),
+        ("peak", (&st.peak).into()),
+        ("partials", (&heat.partials).into()),
+    ]
+}
