@@ -1,5 +1,5 @@
 // Partials for outputs: x = sum of m (H - H0) over present particles (the stored energy change),
-// y = liquid particles, z = fused particles, w = the highest peak temperature.
+// y = liquid particles, z = fused particles, w = the highest temperature now.
 #import index
 #import params
 #import flags
@@ -10,7 +10,6 @@
 @group(0) @binding(3) var<storage, read> enthalpy0: array<f32>;
 @group(0) @binding(4) var<storage, read> info: array<u32>;
 @group(0) @binding(5) var<storage, read> thermal: array<vec4<f32>>;
-@group(0) @binding(6) var<storage, read> peak: array<f32>;
 @group(0) @binding(7) var<storage, read_write> partials: array<vec4<f32>>;
 
 @compute @workgroup_size(RWG)
@@ -32,7 +31,9 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
             if (has(inf, FUSED)) {
                 c.z = 1.0;
             }
-            c.w = peak[i];
+            if (!has(inf, REMOVED)) {
+                c.w = thermal[i].x;
+            }
             v = combine(v, c);
         }
     }

@@ -1,6 +1,7 @@
 // End of a heat step: temperatures from the final enthalpies, peak temperature, the fusion-zone
 // flag, and evaporation. With vapour = "remove" a particle past the end of boiling leaves;
-// partials book its energy above the initial state (x) and its mass (y). w: hottest particle.
+// partials book its energy above the initial state (x) and its mass (y). w: hottest particle
+// that remains.
 // The step's final H becomes the next step's starting value.
 #import index
 #import params
@@ -51,8 +52,11 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                     }
                 }
                 info[i] = inf;
-                peak[i] = max(peak[i], t);
-                c.w = t;
+                // Evaporated particles leave; the peak is that of what remains.
+                if (!has(inf, REMOVED)) {
+                    peak[i] = max(peak[i], t);
+                    c.w = t;
+                }
             }
             v = combine(v, c);
         }

@@ -2,7 +2,8 @@
 // MODE 0 (before the solve): the beam. The cone's mass decides where the power goes; with no
 //   particle in the cone the beam's energy is booked as transmitted.
 // MODE 1 (after the last pass): energy exchanged with fixed-temperature bodies.
-// MODE 2 (after the step): evaporated energy and mass; the clock advances if heat owns it.
+// MODE 2 (after the step): evaporated energy and mass, the peak temperature; the clock
+//   advances if heat owns it.
 #import params
 #import fold
 #import kahan
@@ -38,6 +39,8 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
     } else {
         sim.evaporated = kahan_add(sim.evaporated, s.x);
         sim.evaporated_mass = kahan_add(sim.evaporated_mass, s.y);
+        sim.max_temperature = s.w;
+        sim.peak_temperature = max(sim.peak_temperature, s.w);
         if (heat.options.z == 1u) {
             let tc = kahan_add(vec2<f32>(sim.time, sim.time_c), dt);
             sim.time = tc.x;

@@ -28,6 +28,17 @@ enum Command {
     },
     /// Validate a case file and print what it resolves to, without running it
     Check { case: String },
+    /// Run a case (without one: the built-in default weld)
+    Run {
+        /// The case file (TOML); see cases/README.md
+        case: Option<String>,
+        /// Directory for the outputs
+        #[arg(long, default_value = "out")]
+        out: String,
+        /// No progress bar
+        #[arg(long)]
+        quiet: bool,
+    },
     /// Benchmark the GPU kernels on this adapter
     Bench {
         /// Also write the numbers as JSON
@@ -54,6 +65,7 @@ fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
         Command::Info { json } => info(json),
         Command::Check { case } => check(&case),
+        Command::Run { case, out, quiet } => run_case(cli.adapter.as_deref(), case, out, quiet),
         Command::Bench { json, sizes } => bench(cli.adapter.as_deref(), json, sizes),
     }
 }
@@ -195,6 +207,43 @@ fn check(path: &str) -> Result<(), Error> {
             b.depth * 1e3
         );
     }
+    Ok(())
+}
+
+/// The built-in default weld, run when `ebweld run` is given no case.
+const DEFAULT_CASE: &str = include_str!("../cases/default.toml");
+
+fn run_case(
+    adapter: Option<&str>,
+    path: Option<String>,
+    out: String,
+    quiet: bool,
+) -> Result<(), Error> {
+    let c = match &path {
+        Some(p) => case::load(p)?,
+        None => {
+            eprintln!("no case given: running the built-in default weld (cases/default.toml)");
+            case::from_str(DEFAULT_CASE, "cases/default.toml")?
+        }
+    };
+    let gpu = Gpu::open(adapter)?;
+    if !quiet {
+        eprintln!(
+            "{}: {} particles on {}",
+            c.file,
+            c.particles(),
+            gpu.describe()
+        );
+    }
+    let opts = ebweld::sim::run::RunOptions {
+        out: out.clone().into(),
+        quiet,
+    };
+    let summary = ebweld::sim::run::run(&gpu, c, &opts)?;
+    print!(
+        "{}",
+        ebweld::sim::run::report(&summary, std::path::Path::new(&out))
+    );
     Ok(())
 }
 

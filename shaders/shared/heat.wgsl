@@ -37,8 +37,9 @@ struct SimState {
     beam_power: f32,
     // beam axis x at the middle of the step's beam-on time (m, domain-relative)
     beam_x: f32,
-    _pad0: f32,
-    _pad1: f32,
+    // highest temperature of any present particle: over the run, and after the last step (K)
+    peak_temperature: f32,
+    max_temperature: f32,
     absorbed: vec2<f32>,
     transmitted: vec2<f32>,
     boundary: vec2<f32>,

@@ -1,6 +1,7 @@
 //! A simulation: the case's particles on the GPU, the solvers it needs, and its time loop.
 
 pub mod probes;
+pub mod run;
 pub mod snapshot;
 pub mod summary;
 
@@ -34,7 +35,10 @@ pub struct Audit {
     pub energy: Energy,
     pub liquid_particles: u64,
     pub fused_particles: u64,
+    /// highest peak temperature any particle has reached (K)
     pub peak_temperature: f64,
+    /// highest temperature now (K)
+    pub max_temperature_now: f64,
 }
 
 pub struct Simulation {
@@ -51,6 +55,8 @@ pub struct Simulation {
     pub iterations_total: u64,
     pub iterations_max: u32,
     pub last_step: StepStats,
+    /// length of the last step (s)
+    pub last_dt: f64,
 }
 
 impl Simulation {
@@ -87,6 +93,7 @@ impl Simulation {
             iterations_total: 0,
             iterations_max: 0,
             last_step: StepStats::default(),
+            last_dt: 0.0,
         };
         sim.sample_probes(gpu);
         Ok(sim)
@@ -106,6 +113,7 @@ impl Simulation {
         self.heat.set_dt(gpu, dt);
         let s = self.heat.step(gpu, &self.state, &self.nb, timer);
         self.time += dt;
+        self.last_dt = dt;
         self.steps += 1;
         self.iterations_total += s.iterations as u64;
         self.iterations_max = self.iterations_max.max(s.iterations);
@@ -165,12 +173,12 @@ impl Simulation {
         let count = crate::gpu::dispatch::reduce_groups(self.state.n) as usize;
         let mut a = Audit::default();
         let mut stored = 0.0f64;
-        let mut peak = f64::NEG_INFINITY;
+        let mut now = f64::NEG_INFINITY;
         for p in &parts[..count] {
             stored += p[0] as f64;
             a.liquid_particles += p[1] as u64;
             a.fused_particles += p[2] as u64;
-            peak = peak.max(p[3] as f64);
+            now = now.max(p[3] as f64);
         }
         let s = self.read_sim(gpu);
         let e = &mut a.energy;
@@ -187,7 +195,8 @@ impl Simulation {
             .max(stored.abs())
             .max(1e-300);
         e.balance_rel_error = (e.absorbed_j + e.boundary_j - stored - e.evaporated_j).abs() / scale;
-        a.peak_temperature = peak;
+        a.max_temperature_now = now;
+        a.peak_temperature = (s.peak_temperature as f64).max(now);
         a
     }
 

@@ -1,1 +1,65 @@
-//! summary.json
+//! `summary.json`: what a run reports. Key names carry their units.
+
+use super::probes::ProbeSeries;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Serialize)]
+pub struct EnergySummary {
+    /// beam energy absorbed by particles in the cone (J)
+    #[serde(rename = "absorbed_J")]
+    pub absorbed: f64,
+    /// beam energy that found no particle in the cone (J)
+    #[serde(rename = "transmitted_J")]
+    pub transmitted: f64,
+    /// change of the enthalpy of the particles still present (J)
+    #[serde(rename = "enthalpy_change_J")]
+    pub enthalpy_change: f64,
+    /// energy that fixed-temperature bodies gave the rest (J; negative: they took it)
+    #[serde(rename = "boundary_J")]
+    pub boundary: f64,
+    /// per body, in case order (J)
+    #[serde(rename = "boundary_by_body_J")]
+    pub boundary_by_body: Vec<f64>,
+    /// enthalpy carried off by evaporated particles (J)
+    #[serde(rename = "evaporated_J")]
+    pub evaporated: f64,
+    #[serde(rename = "evaporated_mass_kg")]
+    pub evaporated_mass: f64,
+    /// |absorbed + boundary - enthalpy_change - evaporated| / the largest of those terms
+    pub balance_rel_error: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct HeatSummary {
+    pub solver: String,
+    /// linear-solver iterations over the whole run
+    pub iterations_total: u64,
+    /// most iterations one step took (all its nonlinear passes)
+    pub iterations_max: u32,
+    /// heat step (s)
+    #[serde(rename = "dt_s")]
+    pub dt: f64,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    pub case: String,
+    pub title: Option<String>,
+    pub adapter: String,
+    pub particles: u32,
+    pub steps: u64,
+    #[serde(rename = "sim_time_s")]
+    pub sim_time: f64,
+    #[serde(rename = "wall_time_s")]
+    pub wall_time: f64,
+    pub particle_steps_per_second: f64,
+    #[serde(rename = "peak_temperature_K")]
+    pub peak_temperature: f64,
+    pub fused_particles: u64,
+    pub energy: EnergySummary,
+    pub heat: HeatSummary,
+    pub probes: Vec<ProbeSeries>,
+    /// GPU time per kernel (s), where the adapter has timestamp queries
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
+}

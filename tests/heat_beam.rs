@@ -1,0 +1,255 @@
+//! The beam: energy conservation in an adiabatic block, the moving line source in a thin plate
+//! against its exact solution, and a hard case at twenty times a nominal power.
+
+mod common;
+
+use ebweld::case;
+use ebweld::sim::Simulation;
+
+fn iron_block(power: f64, dx: f64, end: f64) -> String {
+    format!(
+        r#"
+[domain]
+min = [0.0, -0.001, -0.0015]
+max = [0.003, 0.001, 0.0]
+
+[[body]]
+name = "block"
+min = [0.0, -0.001, -0.0015]
+max = [0.003, 0.001, 0.0]
+material = "iron"
+initial_temperature = 300.0
+
+[beam]
+power = {power}
+efficiency = 0.8
+speed = 0.01
+spot_radius = 0.0004
+depth = 0.001
+start = [0.0005, 0.0]
+
+[numerics]
+dx = {dx}
+end_time = {end}
+"#
+    )
+}
+
+#[test]
+fn adiabatic_block_conserves_the_beam_energy() {
+    let gpu = common::gpu();
+    let c = case::from_str(&iron_block(150.0, 2.5e-4, 0.2), "block.toml").unwrap();
+    let mut sim = Simulation::new(&gpu, c).unwrap();
+    sim.advance_to(&gpu, 0.2, None, &mut |_| {}).unwrap();
+    let a = sim.audit(&gpu);
+    let e = a.energy;
+    let rel = (e.absorbed_j - e.enthalpy_change_j - e.evaporated_j).abs() / e.absorbed_j;
+    println!(
+        "absorbed {:.6} J, enthalpy change {:.6} J, evaporated {:.3e} J, transmitted {:.3e} J: \
+         |absorbed - change| / absorbed = {rel:.2e}; peak {:.0} K, {} particles fused, {} steps",
+        e.absorbed_j,
+        e.enthalpy_change_j,
+        e.evaporated_j,
+        e.transmitted_j,
+        a.peak_temperature,
+        a.fused_particles,
+        sim.steps
+    );
+    // 150 W x 0.8 for 0.2 s
+    assert!(
+        (e.absorbed_j - 24.0).abs() < 1e-3 * 24.0,
+        "absorbed {}",
+        e.absorbed_j
+    );
+    assert!(a.fused_particles > 0, "the beam should melt something");
+    assert!(rel <= 1e-3, "energy imbalance {rel:.2e}");
+}
+
+#[test]
+fn hard_case_twenty_times_nominal_power() {
+    let gpu = common::gpu();
+    // 150 W melts a little of this block; 3000 W boils through it.
+    let c = case::from_str(&iron_block(3000.0, 2.0e-4, 0.1), "hard.toml").unwrap();
+    let mut sim = Simulation::new(&gpu, c).unwrap();
+    sim.advance_to(&gpu, 0.1, None, &mut |_| {}).unwrap();
+    let a = sim.audit(&gpu);
+    let e = a.energy;
+    println!(
+        "absorbed {:.4} J, transmitted {:.4} J, stored {:.4} J, evaporated {:.4} J ({:.3e} kg); \
+         balance {:.2e}; peak {:.0} K; {} steps, at most {} iterations a step",
+        e.absorbed_j,
+        e.transmitted_j,
+        e.enthalpy_change_j,
+        e.evaporated_j,
+        e.evaporated_mass_kg,
+        e.balance_rel_error,
+        a.peak_temperature,
+        sim.steps,
+        sim.iterations_max
+    );
+    assert!(a.peak_temperature.is_finite() && a.peak_temperature > 3000.0);
+    assert!(e.evaporated_mass_kg > 0.0, "this power must boil metal off");
+    assert!(
+        e.balance_rel_error <= 1e-3,
+        "energy imbalance {:.2e}",
+        e.balance_rel_error
+    );
+    let s = sim.snapshot(&gpu);
+    assert!(s.temperature.iter().all(|t| t.is_finite()));
+}
+
+/// Temperature rise of the exact moving line source in an infinite adiabatic plate of thickness
+/// d: the time integral, from the beam's start, of instantaneous line sources of strength
+/// q dtau / d at the axis positions x0 + v tau. With `spot` > 0 each instant's line sources are
+/// spread over the beam's footprint as the cone deposits them: the cone of radius R(L + z)/L
+/// puts the same energy per unit area at every depth it covers, so through the thickness the
+/// footprint's density falls off as (1 - rho/R).
+/// The thin-plate problem: absorbed power q (W), rho c (J/(m^3 K)), diffusivity (m^2/s),
+/// thickness d (m), beam start x0 (m) and speed v (m/s), spot radius (m; 0 for a line source).
+#[derive(Clone, Copy)]
+struct Plate {
+    q: f64,
+    rho_c: f64,
+    alpha: f64,
+    d: f64,
+    x0: f64,
+    v: f64,
+    spot: f64,
+}
+
+fn line_source_rise(pl: &Plate, p: [f64; 2], t: f64) -> f64 {
+    // Footprint quadrature: midpoint rule in rho and theta, weights (1 - rho/R) rho.
+    let Plate {
+        q,
+        rho_c,
+        alpha,
+        d,
+        x0,
+        v,
+        spot,
+    } = *pl;
+    let (nr, nt) = if spot > 0.0 { (8, 16) } else { (1, 1) };
+    let mut pts = Vec::new();
+    let mut wsum = 0.0;
+    for a in 0..nr {
+        let rho = if spot > 0.0 {
+            (a as f64 + 0.5) / nr as f64 * spot
+        } else {
+            0.0
+        };
+        let w = if spot > 0.0 {
+            (1.0 - rho / spot) * rho
+        } else {
+            1.0
+        };
+        for b in 0..nt {
+            let th = (b as f64 + 0.5) / nt as f64 * std::f64::consts::TAU;
+            pts.push((rho * th.cos(), rho * th.sin(), w));
+            wsum += w;
+        }
+    }
+    let n = 4000;
+    // Integrate over u = t - tau with points clustered towards u = 0 (u = t s^2).
+    let mut sum = 0.0;
+    for k in 0..n {
+        let s = (k as f64 + 0.5) / n as f64;
+        let u = t * s * s;
+        let du = 2.0 * t * s / n as f64;
+        let xb = x0 + v * (t - u);
+        let mut g = 0.0;
+        for &(ox, oy, w) in &pts {
+            let r2 = (p[0] - xb - ox).powi(2) + (p[1] - oy).powi(2);
+            g += w * (-r2 / (4.0 * alpha * u)).exp();
+        }
+        sum += q / (rho_c * d) / (4.0 * std::f64::consts::PI * alpha * u) * g / wsum * du;
+    }
+    sum
+}
+
+#[test]
+fn moving_line_source_in_a_thin_plate_matches_the_exact_solution() {
+    let gpu = common::gpu();
+    let dx: f64 = 1.0 / 3.0 * 1e-3;
+    let d = 4.0 * dx;
+    let (rho, cp, k) = (8000.0, 500.0, 30.0);
+    let alpha = k / (rho * cp);
+    let (power, speed, x0, spot) = (200.0, 0.01, 0.004, 0.0005);
+    let t_end = 1.2;
+    let probe_y = [0.002, 0.003, 0.004, 0.005];
+    let probes: String = probe_y
+        .iter()
+        .map(|y| {
+            format!(
+                "[[probe]]\nname = \"y{y}\"\nposition = [0.01, {y}, {}]\n",
+                -d / 2.0
+            )
+        })
+        .collect();
+    // A plate 20 x 24 mm, four particles thick; its edges lie far enough from the probes
+    // (an image source across the nearest edge adds < 0.2%) to stand for an infinite plate.
+    let text = format!(
+        r#"
+[domain]
+min = [0.0, -0.012, {zlo}]
+max = [0.02, 0.012, 0.0]
+{mat}
+[[body]]
+name = "plate"
+min = [0.0, -0.012, {zlo}]
+max = [0.02, 0.012, 0.0]
+material = "m"
+initial_temperature = 300.0
+
+[beam]
+power = {power}
+speed = {speed}
+spot_radius = {spot}
+depth = {d}
+start = [{x0}, 0.0]
+
+[numerics]
+dx = {dx}
+end_time = {t_end}
+
+{probes}
+"#,
+        zlo = -d,
+        mat = common::constant_material("m", rho, cp, k),
+    );
+    let c = case::from_str(&text, "plate.toml").unwrap();
+    let mut sim = Simulation::new(&gpu, c).unwrap();
+    sim.advance_to(&gpu, t_end, None, &mut |_| {}).unwrap();
+    println!("{} particles, {} steps", sim.particles(), sim.steps);
+    for (series, &y) in sim.probes.series.iter().zip(&probe_y) {
+        // Against the line source on the axis, and against line sources spread over the
+        // beam's footprint (the problem actually posed).
+        let mut peak = [0.0f64; 2];
+        let mut worst = [0.0f64; 2];
+        for (&t, temp) in series.times.iter().zip(&series.temperatures) {
+            if t <= 0.0 {
+                continue;
+            }
+            for (m, r) in [0.0, spot].iter().enumerate() {
+                let exact =
+                    line_source_rise(power, rho * cp, alpha, d, x0, speed, *r, [0.01, y], t);
+                peak[m] = peak[m].max(exact);
+                worst[m] = worst[m].max((temp.unwrap() - 300.0 - exact).abs());
+            }
+        }
+        println!(
+            "probe {} mm beside the path: peak rise {:.1} K; largest deviation {:.2} K = {:.2}% \
+             of it (line source on the axis: {:.2}%)",
+            y * 1e3,
+            peak[1],
+            worst[1],
+            100.0 * worst[1] / peak[1],
+            100.0 * worst[0] / peak[0]
+        );
+        assert!(
+            worst[1] <= 0.03 * peak[1],
+            "probe at y = {y}: {:.2} K off, peak {:.2} K",
+            worst[1],
+            peak[1]
+        );
+    }
+}
