@@ -230,8 +230,16 @@ end_time = {t_end}
                 continue;
             }
             for (m, r) in [0.0, spot].iter().enumerate() {
-                let exact =
-                    line_source_rise(power, rho * cp, alpha, d, x0, speed, *r, [0.01, y], t);
+                let plate = Plate {
+                    q: power,
+                    rho_c: rho * cp,
+                    alpha,
+                    d,
+                    x0,
+                    v: speed,
+                    spot: *r,
+                };
+                let exact = line_source_rise(&plate, [0.01, y], t);
                 peak[m] = peak[m].max(exact);
                 worst[m] = worst[m].max((temp.unwrap() - 300.0 - exact).abs());
             }
