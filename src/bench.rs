@@ -25,6 +25,7 @@ pub struct Row {
 pub struct Report {
     pub adapter: String,
     pub rows: Vec<Row>,
+    pub heat_accuracy: Vec<AccuracyRow>,
 }
 
 impl Report {
@@ -124,12 +125,21 @@ pub fn neighbours(gpu: &Gpu, sizes: &[u64], report: &mut Report, progress: &dyn 
             gpu.wait();
         });
         let mut dens = DensitySum::new(gpu, &nb, &pos_b, &rho_b);
+        let timer = crate::gpu::Timer::new(gpu, true);
         let dens_t = best_of(3, || {
-            let mut rec = Recorder::new(gpu, None);
+            let mut rec = Recorder::new(gpu, Some(&timer));
             dens.record(gpu, &nb, &mut rec);
             rec.submit();
             gpu.wait();
         });
+        if timer.enabled() {
+            let p = timer.profile();
+            progress(&format!(
+                "density pass: {:.2} ms wall, {:.2} ms by timestamps (mean of 3)",
+                dens_t * 1e3,
+                p.total_seconds() / 3.0 * 1e3
+            ));
+        }
         // The counting pass tests every particle in the 27 cells: about 27 * 2.6^3 / 1.3^3 ... per
         // particle; report candidates per second from the measured cell occupancy.
         let cells = nb.grid.cells() as f64;
@@ -146,4 +156,199 @@ pub fn neighbours(gpu: &Gpu, sizes: &[u64], report: &mut Report, progress: &dyn 
         report.push("build total (sort + list)", n, pairs, sort_t + list_t);
         report.push("density pass (list)", n, pairs, dens_t);
     }
+}
+
+/// A block of about n particles of a constant-property material, with a beam so the heat
+/// system is not trivial.
+fn heat_block_case(n: u64, solver: &str) -> String {
+    let dx = 1e-4;
+    let side = (n as f64).cbrt().round().max(2.0) * dx;
+    format!(
+        r#"
+[domain]
+min = [0.0, 0.0, {zlo}]
+max = [{side}, {side}, 0.0]
+
+[materials.m]
+solid_density = 8000.0
+solid = [{{ T = 300.0, cp = 500.0, conductivity = 50.0 }}]
+liquid_cp = 500.0
+liquid_conductivity = 50.0
+liquid_density = 8000.0
+liquid_density_slope = 0.0
+melting_temperature = 1e5
+latent_heat_fusion = 1e5
+boiling_temperature = 2e5
+latent_heat_vaporisation = 1e6
+gas_cp = 500.0
+gas_conductivity = 1.0
+molar_mass = 0.05
+
+[[body]]
+min = [0.0, 0.0, {zlo}]
+max = [{side}, {side}, 0.0]
+material = "m"
+initial_temperature = 300.0
+
+[beam]
+power = 100.0
+speed = 0.0
+spot_radius = {r}
+depth = {r}
+start = [{c}, {c}]
+
+[numerics]
+dx = {dx}
+end_time = 1.0
+heat_dt = 1e-3
+heat_solver = "{solver}"
+tolerance = 1e-6
+max_iterations = 200
+"#,
+        zlo = -side,
+        r = side / 4.0,
+        c = side / 2.0,
+    )
+}
+
+/// Particle-iterations per second of one linear-solver iteration (CG and Jacobi).
+pub fn heat_iterations(
+    gpu: &Gpu,
+    sizes: &[u64],
+    report: &mut Report,
+    progress: &dyn Fn(&str),
+) -> crate::Result<()> {
+    for &n in sizes {
+        for solver in ["cg", "jacobi"] {
+            progress(&format!("heat solver ({solver}), {n} particles"));
+            let c = crate::case::from_str(&heat_block_case(n, solver), "bench block")?;
+            let mut sim = crate::sim::Simulation::new(gpu, c)?;
+            // One real step first, so the system to time has a temperature field.
+            sim.step(gpu, 1e-3, None)?;
+            let count = sim.particles() as u64;
+            let pairs = sim.nb.list.entries;
+            let iters = if gpu.info.device_type == wgpu::DeviceType::Cpu {
+                10
+            } else {
+                50
+            };
+            // Warm-up, then the best of three.
+            sim.heat
+                .time_iterations(gpu, &sim.case, &sim.state, &sim.nb, 2);
+            let t = (0..3)
+                .map(|_| {
+                    sim.heat
+                        .time_iterations(gpu, &sim.case, &sim.state, &sim.nb, iters)
+                })
+                .fold(f64::INFINITY, f64::min)
+                / iters as f64;
+            report.push(&format!("{solver} iteration (heat)"), count, pairs, t);
+        }
+    }
+    Ok(())
+}
+
+/// One row of the conduction speed-versus-error table.
+#[derive(Debug, Clone, Serialize)]
+pub struct AccuracyRow {
+    pub particles_per_diffusion_length: u32,
+    pub diffusion_number: f64,
+    pub dx_m: f64,
+    pub dt_s: f64,
+    pub steps: u64,
+    pub iterations: u64,
+    pub wall_s: f64,
+    pub relative_l2_error: f64,
+}
+
+/// The 1D conduction case (validation::erfc_bar) at several resolutions and step sizes.
+pub fn heat_accuracy(
+    gpu: &Gpu,
+    resolutions: &[u32],
+    diffusion_numbers: &[f64],
+    progress: &dyn Fn(&str),
+) -> crate::Result<Vec<AccuracyRow>> {
+    use crate::validation::erfc_bar;
+    let mut rows = Vec::new();
+    for &res in resolutions {
+        for &fo in diffusion_numbers {
+            progress(&format!(
+                "1D conduction, {res} per diffusion length, dt = {fo} dx^2/alpha"
+            ));
+            let c = crate::case::from_str(&erfc_bar::case_text(res, true, "cg", fo), "bar")?;
+            let dx = c.dx();
+            let t_end = c.spec.numerics.end_time;
+            let mut sim = crate::sim::Simulation::new(gpu, c)?;
+            let start = Instant::now();
+            sim.advance_to(gpu, t_end, None, &mut |_| {})?;
+            let wall = start.elapsed().as_secs_f64();
+            let (err, _) = erfc_bar::error(&sim.snapshot(gpu), t_end);
+            rows.push(AccuracyRow {
+                particles_per_diffusion_length: res,
+                diffusion_number: fo,
+                dx_m: dx,
+                dt_s: t_end / sim.steps as f64,
+                steps: sim.steps,
+                iterations: sim.iterations_total,
+                wall_s: wall,
+                relative_l2_error: err,
+            });
+        }
+    }
+    Ok(rows)
+}
+
+pub fn accuracy_table(rows: &[AccuracyRow]) -> String {
+    let mut s = "1D conduction (erfc), speed against error:\n".to_string();
+    s += &format!(
+        "{:>8} {:>6} {:>10} {:>10} {:>7} {:>10} {:>9} {:>10}\n",
+        "per len", "Fo", "dx (m)", "dt (s)", "steps", "iterations", "wall (s)", "L2 error"
+    );
+    for r in rows {
+        s += &format!(
+            "{:>8} {:>6} {:>10.3e} {:>10.3e} {:>7} {:>10} {:>9.2} {:>10.3e}\n",
+            r.particles_per_diffusion_length,
+            r.diffusion_number,
+            r.dx_m,
+            r.dt_s,
+            r.steps,
+            r.iterations,
+            r.wall_s,
+            r.relative_l2_error
+        );
+    }
+    s
+}
+
+/// Error against wall time, log-log, one line per step size.
+pub fn accuracy_plot(rows: &[AccuracyRow], path: &std::path::Path) -> crate::Result<()> {
+    use crate::output::plot::{Plot, Series, PALETTE};
+    let mut fos: Vec<f64> = rows.iter().map(|r| r.diffusion_number).collect();
+    fos.sort_by(f64::total_cmp);
+    fos.dedup();
+    let series = fos
+        .iter()
+        .enumerate()
+        .map(|(k, &fo)| Series {
+            label: format!("dt = {fo} dx^2/alpha"),
+            points: rows
+                .iter()
+                .filter(|r| r.diffusion_number == fo)
+                .map(|r| (r.wall_s, r.relative_l2_error))
+                .collect(),
+            color: PALETTE[k % PALETTE.len()],
+            markers: true,
+        })
+        .collect();
+    Plot {
+        title: "1D conduction: error against wall time".into(),
+        x_label: "wall time (s)".into(),
+        y_label: "relative L2 error".into(),
+        log_x: true,
+        log_y: true,
+        series,
+        width: 800,
+        height: 560,
+    }
+    .save(path)
 }

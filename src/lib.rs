@@ -7,9 +7,11 @@ pub mod estimate;
 pub mod gpu;
 pub mod heat;
 pub mod neighbours;
+pub mod output;
 pub mod params;
 pub mod particles;
 pub mod sim;
 pub mod sph;
+pub mod validation;
 
 pub use error::{Error, Result};

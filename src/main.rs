@@ -47,6 +47,9 @@ enum Command {
         /// Particle counts (default: 1e5 and 1e6, and 1e7 where the adapter allows)
         #[arg(long, value_delimiter = ',')]
         sizes: Option<Vec<u64>>,
+        /// Directory for the benchmark's plots
+        #[arg(long, default_value = "bench")]
+        out: String,
     },
 }
 
@@ -66,7 +69,7 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Info { json } => info(json),
         Command::Check { case } => check(&case),
         Command::Run { case, out, quiet } => run_case(cli.adapter.as_deref(), case, out, quiet),
-        Command::Bench { json, sizes } => bench(cli.adapter.as_deref(), json, sizes),
+        Command::Bench { json, sizes, out } => bench(cli.adapter.as_deref(), json, sizes, &out),
     }
 }
 
@@ -251,6 +254,7 @@ fn bench(
     adapter: Option<&str>,
     json: Option<String>,
     sizes: Option<Vec<u64>>,
+    out: &str,
 ) -> Result<(), Error> {
     let gpu = Gpu::open(adapter)?;
     let sizes = sizes.unwrap_or_else(|| {
@@ -263,10 +267,28 @@ fn bench(
     let mut report = ebweld::bench::Report {
         adapter: gpu.describe(),
         rows: Vec::new(),
+        heat_accuracy: Vec::new(),
     };
     let progress = |s: &str| eprintln!("bench: {s}");
     ebweld::bench::neighbours(&gpu, &sizes, &mut report, &progress);
+    ebweld::bench::heat_iterations(&gpu, &sizes, &mut report, &progress)?;
+    let software = gpu.info.device_type == wgpu::DeviceType::Cpu;
+    let resolutions: &[u32] = if software {
+        &[5, 10, 20]
+    } else {
+        &[5, 10, 20, 40]
+    };
+    report.heat_accuracy =
+        ebweld::bench::heat_accuracy(&gpu, resolutions, &[0.5, 2.0, 8.0], &progress)?;
     print!("{}", report.table());
+    print!("{}", ebweld::bench::accuracy_table(&report.heat_accuracy));
+    std::fs::create_dir_all(out).map_err(|e| Error::Io {
+        path: out.to_owned(),
+        source: e,
+    })?;
+    let plot = std::path::Path::new(out).join("heat_speed_error.png");
+    ebweld::bench::accuracy_plot(&report.heat_accuracy, &plot)?;
+    println!("plot: {}", plot.display());
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&report).unwrap();
         std::fs::write(&path, text).map_err(|e| Error::Io { path, source: e })?;

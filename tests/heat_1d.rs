@@ -5,69 +5,7 @@ mod common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
-
-/// alpha = k / (rho cp) = 50 / (8000 * 500) = 1.25e-5 m^2/s
-const ALPHA: f64 = 1.25e-5;
-const T_INITIAL: f64 = 300.0;
-const T_WALL: f64 = 400.0;
-/// diffusion length sqrt(alpha t) at the end (m)
-const DIFFUSION_LENGTH: f64 = 1e-3;
-
-fn bar_case(per_length: u32, periodic: bool, solver: &str, diffusion_number: f64) -> String {
-    let dx = DIFFUSION_LENGTH / per_length as f64;
-    let t_end = DIFFUSION_LENGTH * DIFFUSION_LENGTH / ALPHA;
-    // erfc(x / 2) at x = 5 diffusion lengths is 4e-4: the far end is as good as infinite.
-    let len = 5.0 * DIFFUSION_LENGTH;
-    let side = 4.0 * dx;
-    let wall = 4.0 * dx;
-    let periodic = if periodic { r#"["y", "z"]"# } else { "[]" };
-    format!(
-        r#"
-[domain]
-min = [{xmin}, 0.0, 0.0]
-max = [{len}, {side}, {side}]
-periodic = {periodic}
-
-[materials.bar]
-solid_density = 8000.0
-solid = [{{ T = 300.0, cp = 500.0, conductivity = 50.0 }}]
-liquid_cp = 500.0
-liquid_conductivity = 50.0
-liquid_density = 8000.0
-liquid_density_slope = 0.0
-melting_temperature = 1e5
-latent_heat_fusion = 1e5
-boiling_temperature = 2e5
-latent_heat_vaporisation = 1e6
-gas_cp = 500.0
-gas_conductivity = 1.0
-molar_mass = 0.05
-
-[[body]]
-name = "wall"
-min = [{xmin}, 0.0, 0.0]
-max = [0.0, {side}, {side}]
-material = "bar"
-initial_temperature = {T_WALL}
-fixed_temperature = {T_WALL}
-
-[[body]]
-name = "bar"
-min = [0.0, 0.0, 0.0]
-max = [{len}, {side}, {side}]
-material = "bar"
-initial_temperature = {T_INITIAL}
-
-[numerics]
-dx = {dx}
-end_time = {t_end}
-heat_solver = "{solver}"
-tolerance = 1e-6
-diffusion_number = {diffusion_number}
-"#,
-        xmin = -wall
-    )
-}
+use ebweld::validation::erfc_bar;
 
 struct Outcome {
     error: f64,
@@ -79,55 +17,20 @@ struct Outcome {
 
 fn run_bar(per_length: u32, periodic: bool, solver: &str) -> Outcome {
     let gpu = common::gpu();
-    let text = bar_case(per_length, periodic, solver, 1.0);
+    let text = erfc_bar::case_text(per_length, periodic, solver, 1.0);
     let c = case::from_str(&text, "bar.toml").unwrap();
     let t_end = c.spec.numerics.end_time;
     let mut sim = Simulation::new(&gpu, c).unwrap();
     let start = std::time::Instant::now();
     sim.advance_to(&gpu, t_end, None, &mut |_| {}).unwrap();
     let wall = start.elapsed().as_secs_f64();
-    let snap = sim.snapshot(&gpu);
-    let mut num = 0.0;
-    let mut den = 0.0;
-    let mut profile = Vec::new();
-    for i in 0..snap.len() {
-        if snap.body(i) != 1 {
-            continue;
-        }
-        let x = snap.pos[i][0];
-        let theta = (snap.temperature[i] - T_INITIAL) / (T_WALL - T_INITIAL);
-        let exact = libm_erfc(x / (2.0 * (ALPHA * t_end).sqrt()));
-        num += (theta - exact).powi(2);
-        den += exact * exact;
-        profile.push((x, theta));
-    }
+    let (error, profile) = erfc_bar::error(&sim.snapshot(&gpu), t_end);
     Outcome {
-        error: (num / den).sqrt(),
+        error,
         iterations: sim.iterations_total,
         steps: sim.steps,
         wall,
         profile,
-    }
-}
-
-/// erfc by the Numerical Recipes Chebyshev fit (relative error < 1.2e-7).
-fn libm_erfc(x: f64) -> f64 {
-    let z = x.abs();
-    let t = 1.0 / (1.0 + 0.5 * z);
-    let r = t
-        * (-z * z - 1.26551223
-            + t * (1.00002368
-                + t * (0.37409196
-                    + t * (0.09678418
-                        + t * (-0.18628806
-                            + t * (0.27886807
-                                + t * (-1.13520398
-                                    + t * (1.48851587 + t * (-0.82215223 + t * 0.17087277)))))))))
-            .exp();
-    if x >= 0.0 {
-        r
-    } else {
-        2.0 - r
     }
 }
 
@@ -158,7 +61,7 @@ fn periodic_bar_matches_erfc_with_second_order() {
 #[ignore]
 fn profile_probe() {
     let gpu = common::gpu();
-    let text = bar_case(40, true, "cg", 1.0);
+    let text = erfc_bar::case_text(40, true, "cg", 1.0);
     let c = case::from_str(&text, "bar.toml").unwrap();
     let mut sim = Simulation::new(&gpu, c).unwrap();
     let timer = ebweld::gpu::Timer::new(&gpu, true);

@@ -5,6 +5,7 @@ mod common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
+use ebweld::validation::special::{erf, erfc};
 
 const RHO: f64 = 1000.0;
 const SOLID: (f64, f64) = (1000.0, 2.0); // cp, k: alpha_s = 2e-6 m^2/s
@@ -13,38 +14,6 @@ const T_MELT: f64 = 1000.0;
 const LATENT: f64 = 2e5;
 const T_WALL: f64 = 1200.0;
 const T_INITIAL: f64 = 900.0;
-
-fn erf(x: f64) -> f64 {
-    // Abramowitz-Stegun 7.1.26 is too coarse here; use the series and continued fraction.
-    if x.abs() < 3.0 {
-        let mut sum = x;
-        let mut term = x;
-        for n in 1..200 {
-            term *= -x * x / n as f64;
-            sum += term / (2 * n + 1) as f64;
-        }
-        2.0 / std::f64::consts::PI.sqrt() * sum
-    } else {
-        1.0 - erfc_large(x)
-    }
-}
-
-fn erfc_large(x: f64) -> f64 {
-    // Continued fraction, accurate for x >= 3.
-    let mut f = 0.0;
-    for n in (1..60).rev() {
-        f = n as f64 / 2.0 / (x + f);
-    }
-    (-x * x).exp() / std::f64::consts::PI.sqrt() / (x + f)
-}
-
-fn erfc(x: f64) -> f64 {
-    if x < 3.0 {
-        1.0 - erf(x)
-    } else {
-        erfc_large(x)
-    }
-}
 
 /// Root lambda of Neumann's two-phase equation for melting.
 fn neumann_lambda() -> f64 {

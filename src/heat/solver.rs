@@ -333,29 +333,16 @@ impl HeatSolver {
         mut rec: Recorder<'g>,
         timer: Option<&'g Timer>,
     ) -> (u32, f32) {
-        let b = self.b.as_ref().unwrap();
-        let k = &self.k;
-        rec.dispatch_reduce(&k.cg_init, &b.cg_init, self.n);
-        rec.dispatch_groups(&k.cg_reduce[0], &b.cg_reduce[0], (1, 1, 1));
+        {
+            let b = self.b.as_ref().unwrap();
+            rec.dispatch_reduce(&self.k.cg_init, &b.cg_init, self.n);
+            rec.dispatch_groups(&self.k.cg_reduce[0], &b.cg_reduce[0], (1, 1, 1));
+        }
         let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
         let mut recorded = 0;
         loop {
             for _ in 0..batch {
-                match self.kind {
-                    Kind::Cg => {
-                        b.spmv.record(&mut rec, &k.spmv);
-                        rec.dispatch_reduce(&k.dot, &b.dot, self.n);
-                        rec.dispatch_groups(&k.cg_reduce[1], &b.cg_reduce[1], (1, 1, 1));
-                        rec.dispatch_reduce(&k.cg_update, &b.cg_update, self.n);
-                        rec.dispatch_groups(&k.cg_reduce[2], &b.cg_reduce[2], (1, 1, 1));
-                        rec.dispatch(&k.direction, &b.direction, self.n);
-                    }
-                    Kind::Jacobi => {
-                        b.jacobi_sweep.record(&mut rec, &k.jacobi_sweep);
-                        rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, self.n);
-                        rec.dispatch_groups(&k.cg_reduce[3], &b.cg_reduce[3], (1, 1, 1));
-                    }
-                }
+                self.record_iteration(&mut rec);
             }
             recorded += batch;
             let bytes = std::mem::size_of::<Solver>() as u64;
@@ -422,6 +409,73 @@ impl HeatSolver {
         rec.dispatch_groups(&self.k.ledger[2], &b.ledger[2], (1, 1, 1));
         rec.submit();
         stats
+    }
+
+    /// Benchmark: sets up the current step's system, then times `iterations` iterations of the
+    /// configured linear solver (s), with the convergence test switched off so every one runs.
+    pub fn time_iterations(
+        &mut self,
+        gpu: &Gpu,
+        case: &Case,
+        st: &ParticleState,
+        nb: &Neighbours,
+        iterations: u32,
+    ) -> f64 {
+        self.refresh(gpu, st, nb);
+        let mut never = heat_params(case, self.owns_clock);
+        never.solver[0] = 0.0;
+        never.options[0] = u32::MAX;
+        buffer::write(gpu, &self.heat_params, &[never]);
+        let b = self.b.as_ref().unwrap();
+        let k = &self.k;
+        let mut rec = Recorder::new(gpu, None);
+        rec.dispatch_reduce(&k.beam_mass, &b.beam_mass, self.n);
+        rec.dispatch_groups(&k.ledger[0], &b.ledger[0], (1, 1, 1));
+        rec.dispatch(&k.state, &b.state, self.n);
+        b.coefficients.record(&mut rec, &k.coefficients);
+        rec.dispatch_reduce(&k.cg_init, &b.cg_init, self.n);
+        rec.dispatch_groups(&k.cg_reduce[0], &b.cg_reduce[0], (1, 1, 1));
+        rec.copy(&self.solver, self.solver_staging.buffer(), 32);
+        rec.submit();
+        let s: Solver = self.solver_staging.read::<Solver>(gpu, 32)[0];
+        assert!(
+            s.done == 0 && s.rr0 > 0.0,
+            "benchmark system is trivial: {s:?}"
+        );
+        let start = std::time::Instant::now();
+        let mut rec = Recorder::new(gpu, None);
+        for _ in 0..iterations {
+            self.record_iteration(&mut rec);
+        }
+        rec.submit();
+        gpu.wait();
+        let t = start.elapsed().as_secs_f64();
+        buffer::write(
+            gpu,
+            &self.heat_params,
+            &[heat_params(case, self.owns_clock)],
+        );
+        t
+    }
+
+    fn record_iteration(&self, rec: &mut Recorder) {
+        let b = self.b.as_ref().unwrap();
+        let k = &self.k;
+        match self.kind {
+            Kind::Cg => {
+                b.spmv.record(rec, &k.spmv);
+                rec.dispatch_reduce(&k.dot, &b.dot, self.n);
+                rec.dispatch_groups(&k.cg_reduce[1], &b.cg_reduce[1], (1, 1, 1));
+                rec.dispatch_reduce(&k.cg_update, &b.cg_update, self.n);
+                rec.dispatch_groups(&k.cg_reduce[2], &b.cg_reduce[2], (1, 1, 1));
+                rec.dispatch(&k.direction, &b.direction, self.n);
+            }
+            Kind::Jacobi => {
+                b.jacobi_sweep.record(rec, &k.jacobi_sweep);
+                rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, self.n);
+                rec.dispatch_groups(&k.cg_reduce[3], &b.cg_reduce[3], (1, 1, 1));
+            }
+        }
     }
 
     /// Reads the clock and ledger.

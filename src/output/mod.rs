@@ -1,0 +1,4 @@
+//! Outputs: pictures and plots (PNG).
+
+pub mod canvas;
+pub mod plot;

@@ -1,0 +1,100 @@
+//! The 1D transient conduction case: a bar whose end face is held at a fixed temperature, with
+//! periodic (or free) side faces and constant properties, against erf/erfc. Used by the tests
+//! and by `ebweld bench` (speed against error).
+
+use super::special::erfc;
+use crate::sim::Snapshot;
+
+/// alpha = k / (rho cp) = 50 / (8000 * 500) (m^2/s)
+pub const ALPHA: f64 = 1.25e-5;
+pub const T_INITIAL: f64 = 300.0;
+pub const T_WALL: f64 = 400.0;
+/// diffusion length sqrt(alpha t) at the end (m)
+pub const DIFFUSION_LENGTH: f64 = 1e-3;
+
+/// The end time: one diffusion length (s).
+pub fn end_time() -> f64 {
+    DIFFUSION_LENGTH * DIFFUSION_LENGTH / ALPHA
+}
+
+/// Case text: `per_length` particles per diffusion length, periodic or free side faces, the
+/// solver ("cg" or "jacobi"), the step as a diffusion number dt alpha / dx^2.
+pub fn case_text(per_length: u32, periodic: bool, solver: &str, diffusion_number: f64) -> String {
+    let dx = DIFFUSION_LENGTH / per_length as f64;
+    // erfc(x / 2) at x = 6 diffusion lengths is 2e-5: the adiabatic far end is as good as an
+    // infinite bar at the errors measured here (at 5 lengths, 4e-4, it is not: the error at
+    // 40 per length rose by a third). 7 lengths give the same errors as 6.
+    let len = 6.0 * DIFFUSION_LENGTH;
+    let side = 4.0 * dx;
+    let wall = 4.0 * dx;
+    let periodic = if periodic { r#"["y", "z"]"# } else { "[]" };
+    format!(
+        r#"
+title = "1D conduction from a face held at {T_WALL} K"
+
+[domain]
+min = [{xmin}, 0.0, 0.0]
+max = [{len}, {side}, {side}]
+periodic = {periodic}
+
+[materials.bar]
+solid_density = 8000.0
+solid = [{{ T = 300.0, cp = 500.0, conductivity = 50.0 }}]
+liquid_cp = 500.0
+liquid_conductivity = 50.0
+liquid_density = 8000.0
+liquid_density_slope = 0.0
+melting_temperature = 1e5
+latent_heat_fusion = 1e5
+boiling_temperature = 2e5
+latent_heat_vaporisation = 1e6
+gas_cp = 500.0
+gas_conductivity = 1.0
+molar_mass = 0.05
+
+[[body]]
+name = "wall"
+min = [{xmin}, 0.0, 0.0]
+max = [0.0, {side}, {side}]
+material = "bar"
+initial_temperature = {T_WALL}
+fixed_temperature = {T_WALL}
+
+[[body]]
+name = "bar"
+min = [0.0, 0.0, 0.0]
+max = [{len}, {side}, {side}]
+material = "bar"
+initial_temperature = {T_INITIAL}
+
+[numerics]
+dx = {dx}
+end_time = {t_end}
+heat_solver = "{solver}"
+tolerance = 1e-6
+diffusion_number = {diffusion_number}
+"#,
+        xmin = -wall,
+        t_end = end_time(),
+    )
+}
+
+/// Relative L2 error of the bar's profile against erfc(x / (2 sqrt(alpha t))), x measured from
+/// the held face; and the profile (x, (T - T_i) / (T_wall - T_i)) along the bar.
+pub fn error(snap: &Snapshot, t: f64) -> (f64, Vec<(f64, f64)>) {
+    let mut num = 0.0;
+    let mut den = 0.0;
+    let mut profile = Vec::new();
+    for i in 0..snap.len() {
+        if snap.body(i) != 1 {
+            continue;
+        }
+        let x = snap.pos[i][0];
+        let theta = (snap.temperature[i] - T_INITIAL) / (T_WALL - T_INITIAL);
+        let exact = erfc(x / (2.0 * (ALPHA * t).sqrt()));
+        num += (theta - exact).powi(2);
+        den += exact * exact;
+        profile.push((x, theta));
+    }
+    ((num / den).sqrt(), profile)
+}

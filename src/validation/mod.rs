@@ -1,0 +1,4 @@
+//! Validation cases with analytic references, shared by the tests and the benchmark.
+
+pub mod erfc_bar;
+pub mod special;
