@@ -2,13 +2,15 @@
 // flag, and evaporation. With vapour = "remove" a particle past the end of boiling leaves;
 // partials book its energy above the initial state (x) and its mass (y). w: hottest particle
 // that remains.
-// The step's final H becomes the next step's starting value.
+// The step's final H becomes the next step's starting value. Phases follow: molten particles
+// move, frozen ones stop.
 #import index
 #import params
 #import flags
 #import material
 #import reduce
 #import heat
+#import flow
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> enthalpy: array<vec2<f32>>;
@@ -17,6 +19,7 @@
 @group(0) @binding(5) var<storage, read_write> thermal: array<vec4<f32>>;
 @group(0) @binding(6) var<storage, read_write> peak: array<f32>;
 @group(0) @binding(7) var<storage, read_write> partials: array<vec4<f32>>;
+@group(0) @binding(8) var<storage, read_write> vel: array<vec4<f32>>;
 
 @compute @workgroup_size(RWG)
 fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
@@ -50,6 +53,14 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                         c.x = mass * (h - enthalpy0[i]);
                         c.y = mass;
                     }
+                }
+                // Solid that melts starts to move; liquid that freezes stops where it is.
+                let mobile = !has(inf, REMOVED) && is_mobile(m, h, inf);
+                if (has(inf, MOBILE) && !mobile) {
+                    inf = inf & ~MOBILE;
+                    vel[i] = vec4<f32>(0.0, 0.0, 0.0, vel[i].w);
+                } else if (mobile) {
+                    inf = inf | MOBILE;
                 }
                 info[i] = inf;
                 // Evaporated particles leave; the peak is that of what remains.

@@ -4,6 +4,7 @@
 // MODE 1 (after the last pass): energy exchanged with fixed-temperature bodies.
 // MODE 2 (after the step): evaporated energy and mass, the peak temperature; the clock
 //   advances if heat owns it.
+// MODE 3 (before a step that follows flow steps): the step covers the flow time since the last.
 #import params
 #import fold
 #import kahan
@@ -18,6 +19,13 @@ override MODE: u32 = 0u;
 fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
     let s = fold(lid.x, partial_count(params.counts.x));
     if (lid.x != 0u) {
+        return;
+    }
+    if (MODE == 3u) {
+        if (lid.x == 0u) {
+            sim.dt_heat = sim.heat_elapsed;
+            sim.heat_elapsed = 0.0;
+        }
         return;
     }
     let dt = sim.dt_heat;

@@ -4,6 +4,7 @@ pub mod bench;
 pub mod case;
 pub mod error;
 pub mod estimate;
+pub mod flow;
 pub mod gpu;
 pub mod heat;
 pub mod neighbours;

@@ -14,6 +14,8 @@ pub mod flags {
     pub const REMOVED: u32 = 8;
     /// moves with the flow (liquid or gas)
     pub const MOBILE: u32 = 16;
+    /// a solid particle with a moving neighbour (it carries a wall pressure)
+    pub const NEAR_LIQUID: u32 = 32;
     /// the body index sits in bits 8..16, the material index in bits 16..24
     pub const BODY_SHIFT: u32 = 8;
     pub const MATERIAL_SHIFT: u32 = 16;
@@ -45,7 +47,8 @@ impl ParticleSet {
 
 /// Fills every body with particles on a lattice: body extent / count along each axis (within
 /// half a spacing of dx), particle centres half a spacing inside the faces, so that a gap between
-/// two bodies is kept exactly. Mass = density x the particle's lattice cell volume.
+/// two bodies is kept exactly. Mass = density x the particle's lattice cell volume; a liquid
+/// under gravity starts at its hydrostatic density.
 pub fn fill(case: &Case) -> ParticleSet {
     let mut p = ParticleSet::default();
     let o = case.domain_min;
@@ -59,7 +62,21 @@ pub fn fill(case: &Case) -> ParticleSet {
         } else {
             m.liquid_density - m.liquid_density_slope * (t0 - m.melting_temperature)
         };
-        let mass = (rho * volume) as f32;
+        // A liquid column under gravity starts in hydrostatic balance: the Tait density for the
+        // pressure rho g (depth below the body's top), so it need not settle from a jolt.
+        let liquid = !(t0 < m.melting_temperature || b.rigid || b.fixed_temperature.is_some());
+        let hydrostatic = liquid && case.spec.physics.flow && case.gravity;
+        let c0 = crate::estimate::sound_speed(case);
+        let gamma = crate::flow::gpu_types::TAIT_GAMMA;
+        let tait_b = m.liquid_density * c0 * c0 / gamma;
+        let density_at = |z: f64| {
+            if hydrostatic {
+                let p = rho * crate::estimate::GRAVITY * (b.max[2] - z);
+                rho * (1.0 + p / tait_b).powf(1.0 / gamma)
+            } else {
+                rho
+            }
+        };
         let mut f = 0;
         if b.fixed_temperature.is_some() {
             f |= flags::FIXED;
@@ -77,12 +94,14 @@ pub fn fill(case: &Case) -> ParticleSet {
                     let c = [i, j, k];
                     let x: [f64; 3] =
                         [0, 1, 2].map(|a| b.min[a] + (c[a] as f64 + 0.5) * b.spacing[a] - o[a]);
+                    let r = density_at(x[2] + o[2]);
+                    let mass = (r * volume) as f32;
                     p.pos.push([x[0] as f32, x[1] as f32, x[2] as f32, mass]);
                     p.vel.push([
                         b.velocity[0] as f32,
                         b.velocity[1] as f32,
                         b.velocity[2] as f32,
-                        rho as f32,
+                        r as f32,
                     ]);
                     p.temperature.push(t0 as f32);
                     p.info.push(info);

@@ -6,6 +6,7 @@ const RIGID: u32 = 2u;
 const FUSED: u32 = 4u;
 const REMOVED: u32 = 8u;
 const MOBILE: u32 = 16u;
+const NEAR_LIQUID: u32 = 32u;
 
 fn body_of(info: u32) -> u32 {
     return (info >> 8u) & 0xffu;

@@ -46,6 +46,12 @@ struct SimState {
     evaporated: vec2<f32>,
     evaporated_mass: vec2<f32>,
     _pad2: vec2<f32>,
+    // flow: the clock stops at this time (s), flow steps taken, kinetic energy of the moving
+    // particles (J) and their number, after the last flow step
+    target_time: f32,
+    flow_steps: u32,
+    kinetic: f32,
+    mobile: f32,
 }
 
 @group(0) @binding(22) var<uniform> heat: HeatParams;

@@ -152,3 +152,4 @@ fn pair_conductivity(mi: Material, ti: f32, ki: f32, mj: Material, tj: f32, kj: 
     }
     return ai * aj / (ai + aj);
 }
+

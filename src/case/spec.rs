@@ -150,6 +150,13 @@ pub struct Physics {
     pub gravity: Option<bool>,
     #[serde(default = "remove")]
     pub vapour: Vapour,
+    /// ambient (chamber) pressure p0 (Pa); the seed's chamber is pumped to 1 Pa
+    #[serde(default = "default_p0")]
+    pub ambient_pressure: f64,
+}
+
+fn default_p0() -> f64 {
+    1.0
 }
 
 fn yes() -> bool {
@@ -166,6 +173,7 @@ impl Default for Physics {
             flow: false,
             gravity: None,
             vapour: Vapour::Remove,
+            ambient_pressure: default_p0(),
         }
     }
 }
@@ -263,9 +271,10 @@ pub struct Flow {
     /// neighbour-list skin as a fraction of h
     #[serde(default = "default_skin")]
     pub skin: f64,
-    /// heat steps every this many flow steps at most (multi-rate; 1 = every step)
-    #[serde(default = "default_heat_every")]
-    pub heat_every: u32,
+    /// a heat step after at most this many flow steps (1: heat follows every flow step); the
+    /// heat step limits of [numerics] apply as well
+    #[serde(default)]
+    pub heat_every: Option<u32>,
 }
 
 fn default_density() -> DensityMethod {
@@ -273,9 +282,6 @@ fn default_density() -> DensityMethod {
 }
 fn default_skin() -> f64 {
     0.25
-}
-fn default_heat_every() -> u32 {
-    1
 }
 
 impl Default for Flow {
@@ -285,7 +291,7 @@ impl Default for Flow {
             expected_velocity: None,
             sound_speed: None,
             skin: default_skin(),
-            heat_every: default_heat_every(),
+            heat_every: None,
         }
     }
 }

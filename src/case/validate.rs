@@ -375,9 +375,10 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
         c.positive("flow.sound_speed", v);
     }
     c.non_negative("flow.skin", f.skin);
-    if f.heat_every == 0 {
+    if f.heat_every == Some(0) {
         c.fail("flow.heat_every", "must be >= 1, got 0");
     }
+    c.non_negative("physics.ambient_pressure", spec.physics.ambient_pressure);
 
     if let Some(i) = spec.output.interval {
         c.positive("output.interval", i);

@@ -28,6 +28,7 @@ pub const SOURCES: &[(&str, &str)] = sources![
     "shared/heat",
     "shared/solver",
     "shared/correction",
+    "shared/flow",
     "scan_blocks",
     "scan_add",
     "cells_count",
@@ -55,6 +56,17 @@ pub const SOURCES: &[(&str, &str)] = sources![
     "cg_direction",
     "jacobi_sweep",
     "jacobi_norm",
+    "phase",
+    "flow_gate",
+    "flow_eos",
+    "flow_density",
+    "flow_forces",
+    "flow_wall_pressure",
+    "flow_near",
+    "flow_dt",
+    "flow_clock",
+    "flow_predict",
+    "flow_correct",
 ];
 
 fn source(name: &str) -> Option<&'static str> {

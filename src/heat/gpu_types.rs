@@ -98,6 +98,10 @@ pub struct SimState {
     pub evaporated: [f32; 2],
     pub evaporated_mass: [f32; 2],
     pub _pad2: [f32; 2],
+    pub target_time: f32,
+    pub flow_steps: u32,
+    pub kinetic: f32,
+    pub mobile: f32,
 }
 
 impl SimState {
@@ -109,6 +113,9 @@ impl SimState {
 
 /// Byte offset of `dt_heat` in [`SimState`], for writing it alone.
 pub const DT_HEAT_OFFSET: u64 = std::mem::offset_of!(SimState, dt_heat) as u64;
+
+/// Byte offset of `target_time` in [`SimState`].
+pub const TARGET_TIME_OFFSET: u64 = std::mem::offset_of!(SimState, target_time) as u64;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
@@ -164,7 +171,11 @@ mod tests {
                 transmitted,
                 boundary,
                 evaporated,
-                evaporated_mass
+                evaporated_mass,
+                target_time,
+                flow_steps,
+                kinetic,
+                mobile
             ]
         );
         assert_wgsl_layout!(

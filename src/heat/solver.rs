@@ -38,7 +38,7 @@ struct Kernels {
     state: Rc<Kernel>,
     coefficients: Rc<Kernel>,
     beam_mass: Rc<Kernel>,
-    ledger: [Rc<Kernel>; 3],
+    ledger: [Rc<Kernel>; 4],
     update: Rc<Kernel>,
     exchange: Rc<Kernel>,
     finish: Rc<Kernel>,
@@ -55,7 +55,7 @@ struct Kernels {
 struct Bound {
     state: Bindings,
     beam_mass: Bindings,
-    ledger: [Bindings; 3],
+    ledger: [Bindings; 4],
     update: Bindings,
     finish: Bindings,
     cg_init: Bindings,
@@ -176,7 +176,7 @@ impl HeatSolver {
             state: gpu.kernel("heat_state", &[]),
             coefficients: gpu.kernel("heat_coefficients", &[]),
             beam_mass: gpu.kernel("beam_mass", &[]),
-            ledger: [0.0, 1.0, 2.0].map(|m| gpu.kernel("heat_ledger", &[("MODE", m)])),
+            ledger: [0.0, 1.0, 2.0, 3.0].map(|m| gpu.kernel("heat_ledger", &[("MODE", m)])),
             update: gpu.kernel("heat_update", &[]),
             exchange: gpu.kernel("heat_exchange", &[]),
             finish: gpu.kernel("heat_finish", &[]),
@@ -274,7 +274,12 @@ impl HeatSolver {
         let b = Bound {
             state: one(&k.state),
             beam_mass: one(&k.beam_mass),
-            ledger: [one(&k.ledger[0]), one(&k.ledger[1]), one(&k.ledger[2])],
+            ledger: [
+                one(&k.ledger[0]),
+                one(&k.ledger[1]),
+                one(&k.ledger[2]),
+                one(&k.ledger[3]),
+            ],
             update: one(&k.update),
             finish: one(&k.finish),
             cg_init: one(&k.cg_init),
@@ -363,7 +368,8 @@ impl HeatSolver {
         }
     }
 
-    /// One heat step of the length last given to `set_dt` (or accumulated by the flow).
+    /// One heat step: of the length last given to `set_dt` when heat owns the clock, else over
+    /// the flow time since the last heat step.
     pub fn step<'g>(
         &mut self,
         gpu: &'g Gpu,
@@ -376,6 +382,9 @@ impl HeatSolver {
         let mut rec = Recorder::new(gpu, timer);
         {
             let b = self.b.as_ref().unwrap();
+            if !self.owns_clock {
+                rec.dispatch_groups(&self.k.ledger[3], &b.ledger[3], (1, 1, 1));
+            }
             rec.dispatch_reduce(&self.k.beam_mass, &b.beam_mass, self.n);
             rec.dispatch_groups(&self.k.ledger[0], &b.ledger[0], (1, 1, 1));
         }

@@ -8,6 +8,7 @@ pub mod summary;
 use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::estimate;
+use crate::flow::{BatchEnd, FlowFault, FlowSolver};
 use crate::gpu::{buffer, Gpu, Kernel, Recorder, Res, Timer};
 use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState, StepStats};
 use crate::neighbours::{Grid, Neighbours};
@@ -46,6 +47,7 @@ pub struct Simulation {
     pub state: ParticleState,
     pub nb: Neighbours,
     pub heat: HeatSolver,
+    pub flow: Option<FlowSolver>,
     pub probes: Probes,
     audit: Rc<Kernel>,
     audit_b: crate::gpu::Bindings,
@@ -55,26 +57,46 @@ pub struct Simulation {
     pub iterations_total: u64,
     pub iterations_max: u32,
     pub last_step: StepStats,
-    /// length of the last step (s)
+    /// length of the last step (s): the heat step, or the flow step when the melt flows
     pub last_dt: f64,
+    /// heat steps taken (equal to `steps` without flow)
+    pub heat_steps: u64,
+    /// flow steps taken
+    pub flow_steps: u64,
+    /// neighbour-list rebuilds after the first
+    pub rebuilds: u64,
+    /// simulated time of the last heat step (s)
+    last_heat: f64,
+    /// particles moved since the heat geometry was computed
+    heat_geometry_stale: bool,
 }
 
 impl Simulation {
     pub fn new(gpu: &Gpu, case: Case) -> Result<Simulation> {
-        if case.spec.physics.flow {
-            return Err(Error::Other(
-                "physics.flow = true is not supported by this build yet".into(),
-            ));
-        }
+        let flows = case.spec.physics.flow;
         let set = particles::fill(&case);
         let n = set.len() as u32;
         let state = ParticleState::upload(gpu, &case, &set);
-        let grid = Grid::new(case.domain_length(), case.periodic, 2.0 * case.h)?;
+        // Moving particles need a skin around the kernel support so lists last a few steps.
+        let skin = if flows {
+            case.spec.flow.skin * case.h
+        } else {
+            0.0
+        };
+        let grid = Grid::new(case.domain_length(), case.periodic, 2.0 * case.h + skin)?;
         let arrays = state.reordered();
         let mut nb = Neighbours::new(gpu, grid, case.h, n, &state.pos, &arrays);
         nb.rebuild(gpu, None);
-        let mut heat = HeatSolver::new(gpu, &case, n, true);
-        heat.prepare(gpu, &state, &nb, None);
+        let mut heat = HeatSolver::new(gpu, &case, n, !flows);
+        if case.spec.physics.conduction {
+            heat.prepare(gpu, &state, &nb, None);
+        }
+        let flow = flows.then(|| {
+            let mut f = FlowSolver::new(gpu, &case, n);
+            f.init_phases(gpu, &state, &nb, &heat);
+            f.after_rebuild(gpu, &state, &nb, &heat);
+            f
+        });
         let mut probes = Probes::new(gpu, &case);
         let pool = pool(&state, &nb, &heat);
         probes.bind(gpu, &pool);
@@ -85,6 +107,7 @@ impl Simulation {
             state,
             nb,
             heat,
+            flow,
             probes,
             audit,
             audit_b,
@@ -94,6 +117,11 @@ impl Simulation {
             iterations_max: 0,
             last_step: StepStats::default(),
             last_dt: 0.0,
+            heat_steps: 0,
+            flow_steps: 0,
+            rebuilds: 0,
+            last_heat: 0.0,
+            heat_geometry_stale: false,
         };
         sim.sample_probes(gpu);
         Ok(sim)
@@ -108,27 +136,38 @@ impl Simulation {
         estimate::heat_dt(&self.case)
     }
 
-    /// One heat step of length dt.
+    /// One heat step of length dt (heat-only runs).
     pub fn step(&mut self, gpu: &Gpu, dt: f64, timer: Option<&Timer>) -> Result<StepStats> {
         self.heat.set_dt(gpu, dt);
-        let s = self.heat.step(gpu, &self.state, &self.nb, timer);
+        let s = self.heat_step(gpu, timer)?;
         self.time += dt;
         self.last_dt = dt;
         self.steps += 1;
+        self.sample_probes(gpu);
+        Ok(s)
+    }
+
+    fn heat_step(&mut self, gpu: &Gpu, timer: Option<&Timer>) -> Result<StepStats> {
+        if self.heat_geometry_stale {
+            self.heat.prepare(gpu, &self.state, &self.nb, timer);
+            self.heat_geometry_stale = false;
+        }
+        let s = self.heat.step(gpu, &self.state, &self.nb, timer);
+        self.heat_steps += 1;
         self.iterations_total += s.iterations as u64;
         self.iterations_max = self.iterations_max.max(s.iterations);
         self.last_step = s;
         if !s.mismatch.is_finite() || !s.residual.is_finite() {
             return Err(Error::Numerical(format!(
-                "the heat solve produced a non-finite temperature at t = {:.6e} s (step {})",
-                self.time, self.steps
+                "the heat solve produced a non-finite temperature at t = {:.6e} s (heat step {})",
+                self.time, self.heat_steps
             )));
         }
-        self.sample_probes(gpu);
         Ok(s)
     }
 
-    /// Steps until `t_end`, landing on it exactly; `each` is called after every step.
+    /// Steps until `t_end`, landing on it exactly; `each` is called after every heat step (or
+    /// batch of flow steps).
     pub fn advance_to(
         &mut self,
         gpu: &Gpu,
@@ -136,6 +175,9 @@ impl Simulation {
         timer: Option<&Timer>,
         each: &mut dyn FnMut(&Simulation),
     ) -> Result<()> {
+        if self.flow.is_some() {
+            return self.advance_flow(gpu, t_end, timer, each);
+        }
         let dt = self.heat_dt();
         while self.time < t_end * (1.0 - 1e-12) - 1e-15 {
             let left = t_end - self.time;
@@ -145,6 +187,92 @@ impl Simulation {
             each(self);
         }
         Ok(())
+    }
+
+    /// Flow steps (with heat steps every heat step's worth of flow time, when conduction is on)
+    /// until `t_end`.
+    fn advance_flow(
+        &mut self,
+        gpu: &Gpu,
+        t_end: f64,
+        timer: Option<&Timer>,
+        each: &mut dyn FnMut(&Simulation),
+    ) -> Result<()> {
+        let conduction = self.case.spec.physics.conduction;
+        let heat_dt = self.heat_dt();
+        let every = self.case.spec.flow.heat_every.unwrap_or(u32::MAX);
+        while self.time < t_end * (1.0 - 1e-9) {
+            let target = if conduction {
+                t_end.min(self.last_heat + heat_dt)
+            } else {
+                t_end
+            };
+            let mut since_heat = 0u32;
+            loop {
+                let flow = self.flow.as_mut().unwrap();
+                let max_steps = every.saturating_sub(since_heat).max(1);
+                let (end, st) = flow
+                    .run(
+                        gpu,
+                        &self.state,
+                        &self.nb,
+                        &self.heat,
+                        target,
+                        max_steps,
+                        timer,
+                    )
+                    .map_err(|f| self.fault(gpu, f))?;
+                since_heat += (st.flow_steps as u64 - self.flow_steps) as u32;
+                self.flow_steps = st.flow_steps as u64;
+                self.steps = self.flow_steps;
+                self.last_dt = st.dt_flow as f64;
+                self.time = if end == BatchEnd::Target {
+                    target
+                } else {
+                    st.time as f64
+                };
+                if end == BatchEnd::Rebuild {
+                    self.nb.rebuild(gpu, timer);
+                    self.rebuilds += 1;
+                    let flow = self.flow.as_mut().unwrap();
+                    flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
+                }
+                self.heat_geometry_stale = true;
+                if end == BatchEnd::Target || since_heat >= every {
+                    break;
+                }
+            }
+            if conduction {
+                self.heat_step(gpu, timer)?;
+                self.last_heat = self.time;
+                // Melting and freezing change which solids border the liquid.
+                let flow = self.flow.as_mut().unwrap();
+                flow.mark_near(gpu, &self.state, &self.nb, &self.heat);
+            }
+            self.sample_probes(gpu);
+            each(self);
+        }
+        Ok(())
+    }
+
+    /// The error for a flow fault, with the particle's position.
+    fn fault(&self, gpu: &Gpu, f: FlowFault) -> Error {
+        let snap = self.snapshot(gpu);
+        let i = f.particle as usize;
+        let what = match f.code {
+            1 => "its velocity or density is not a finite number",
+            _ => "it left the domain",
+        };
+        let p = snap.pos.get(i).copied().unwrap_or([f64::NAN; 3]);
+        Error::Numerical(format!(
+            "particle {i} (body {}) at ({:.4}, {:.4}, {:.4}) mm near t = {:.6e} s, flow step {}: {what}",
+            snap.info.get(i).map(|v| (v >> particles::flags::BODY_SHIFT) & 0xff).unwrap_or(0),
+            p[0] * 1e3,
+            p[1] * 1e3,
+            p[2] * 1e3,
+            self.time,
+            self.flow_steps
+        ))
     }
 
     fn sample_probes(&mut self, gpu: &Gpu) {
@@ -217,7 +345,12 @@ impl Simulation {
     }
 
     pub fn snapshot(&self, gpu: &Gpu) -> Snapshot {
-        Snapshot::read(gpu, &self.case, &self.state)
+        Snapshot::read(
+            gpu,
+            &self.case,
+            &self.state,
+            self.flow.as_ref().map(|f| &f.pc),
+        )
     }
 }
 

@@ -17,10 +17,13 @@ pub struct Snapshot {
     pub peak: Vec<f64>,
     pub enthalpy: Vec<f64>,
     pub info: Vec<u32>,
+    /// pressure (Pa), where the melt flows
+    pub pressure: Vec<f64>,
 }
 
 impl Snapshot {
-    pub fn read(gpu: &Gpu, case: &Case, st: &ParticleState) -> Snapshot {
+    /// `pc`: the flow solver's (pressure, sound speed) per particle, if the melt flows.
+    pub fn read(gpu: &Gpu, case: &Case, st: &ParticleState, pc: Option<&wgpu::Buffer>) -> Snapshot {
         let n = st.n as u64;
         let id: Vec<u32> = buffer::read(gpu, &st.id, 0, n);
         let pos: Vec<[f32; 4]> = buffer::read(gpu, &st.pos, 0, n);
@@ -29,6 +32,7 @@ impl Snapshot {
         let peak: Vec<f32> = buffer::read(gpu, &st.peak, 0, n);
         let h: Vec<[f32; 2]> = buffer::read(gpu, &st.enthalpy, 0, n);
         let info: Vec<u32> = buffer::read(gpu, &st.info, 0, n);
+        let pc: Option<Vec<[f32; 2]>> = pc.map(|b| buffer::read(gpu, b, 0, n));
         let o = case.domain_min;
         let mut s = Snapshot {
             pos: vec![[0.0; 3]; n as usize],
@@ -40,6 +44,7 @@ impl Snapshot {
             peak: vec![0.0; n as usize],
             enthalpy: vec![0.0; n as usize],
             info: vec![0; n as usize],
+            pressure: vec![case.spec.physics.ambient_pressure; n as usize],
         };
         for (slot, &i) in id.iter().enumerate() {
             let i = i as usize;
@@ -54,6 +59,9 @@ impl Snapshot {
             s.peak[i] = peak[slot] as f64;
             s.enthalpy[i] = h[slot][0] as f64;
             s.info[i] = info[slot];
+            if let Some(pc) = &pc {
+                s.pressure[i] = pc[slot][0] as f64;
+            }
         }
         s
     }
@@ -66,6 +74,9 @@ impl Snapshot {
     }
     pub fn has(&self, i: usize, flag: u32) -> bool {
         self.info[i] & flag != 0
+    }
+    pub fn mobile(&self, i: usize) -> bool {
+        self.has(i, flags::MOBILE)
     }
     pub fn removed(&self, i: usize) -> bool {
         self.has(i, flags::REMOVED)

@@ -1,4 +1,5 @@
 //! Validation cases with analytic references, shared by the tests and the benchmark.
 
+pub mod dambreak;
 pub mod erfc_bar;
 pub mod special;

@@ -1,0 +1,77 @@
+// Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); positions wrap
+// on periodic axes. A particle that is not a number, or leaves the domain, stops the run; one
+// that moved more than half the list's skin since the lists were built asks for a rebuild.
+#import index
+#import params
+#import heat
+#import flow
+
+@group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
+@group(0) @binding(8) var<storage, read> sim: SimState;
+@group(0) @binding(9) var<storage, read> pos0: array<vec4<f32>>;
+@group(0) @binding(10) var<storage, read> vel0: array<vec4<f32>>;
+@group(0) @binding(11) var<storage, read> acc0: array<vec4<f32>>;
+@group(0) @binding(12) var<storage, read> pos_build: array<vec4<f32>>;
+@group(0) @binding(13) var<storage, read> id: array<u32>;
+
+fn fail(code: u32, i: u32) {
+    if (atomicCompareExchangeWeak(&flow_flags[FLAG_ERROR], 0u, code).exchanged) {
+        atomicStore(&flow_flags[FLAG_PARTICLE], id[i] + 1u);
+    }
+}
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    if (halted()) {
+        return;
+    }
+    let i = thread_index(gid, nwg);
+    if (i >= params.counts.x) {
+        return;
+    }
+    let inf = info[i];
+    if (!has(inf, MOBILE) || has(inf, REMOVED)) {
+        return;
+    }
+    let dt = sim.dt_flow;
+    let v0 = vel0[i];
+    let a0 = acc0[i];
+    let a = acc[i];
+    let u = v0.xyz + 0.5 * dt * (a0.xyz + a.xyz);
+    var rho = vel[i].w;
+    if (flow.options.x == 0.0) {
+        rho = v0.w + 0.5 * dt * (a0.w + a.w);
+    }
+    var p = pos0[i].xyz + 0.5 * dt * (v0.xyz + u);
+    let len = params.length.xyz;
+    for (var k = 0; k < 3; k = k + 1) {
+        if (params.periodic[k] == 1u) {
+            p[k] = p[k] - len[k] * floor(p[k] / len[k]);
+        }
+    }
+    vel[i] = vec4<f32>(u, rho);
+    pos[i] = vec4<f32>(p, pos0[i].w);
+    let ok = finite(p.x) && finite(p.y) && finite(p.z) && finite(u.x) && finite(u.y)
+        && finite(u.z) && finite(rho) && rho > 0.0;
+    if (!ok) {
+        fail(1u, i);
+        return;
+    }
+    if (any(p < vec3<f32>(0.0)) || any(p > len)) {
+        fail(2u, i);
+        return;
+    }
+    // Displacement since the lists were built, with periodic images taken into account.
+    var d = p - pos_build[i].xyz;
+    for (var k = 0; k < 3; k = k + 1) {
+        if (params.periodic[k] == 1u) {
+            d[k] = d[k] - len[k] * round(d[k] / len[k]);
+        }
+    }
+    if (dot(d, d) > flow.viscosity.w) {
+        atomicStore(&flow_flags[FLAG_PENDING], 1u);
+    }
+}

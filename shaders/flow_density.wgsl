@@ -1,0 +1,41 @@
+// Density by summation for the moving particles (flow.density = "summation"):
+// rho_i = sum_j m_j W_ij over the neighbour list, self included; solids keep theirs.
+#import index
+#import cells
+#import chunk
+#import kernel
+#import flow
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
+@group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    if (halted()) {
+        return;
+    }
+    let t = thread_index(gid, nwg);
+    if (t >= chunk.count) {
+        return;
+    }
+    let i = chunk.first + t;
+    if (!has(info[i], MOBILE) || has(info[i], REMOVED)) {
+        return;
+    }
+    let pi = pos[i];
+    var rho = pi.w * kernel_w(0.0);
+    let a = nbr_offset[i] - chunk.base;
+    let b = nbr_offset[i + 1u] - chunk.base;
+    for (var k = a; k < b; k = k + 1u) {
+        let e = nbr_list[k];
+        let j = entry_index(e);
+        if (!has(info[j], REMOVED)) {
+            let pj = pos[j];
+            rho = rho + pj.w * kernel_w(length(pi.xyz - (pj.xyz + entry_shift(e))));
+        }
+    }
+    vel[i].w = rho;
+}

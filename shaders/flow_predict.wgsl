@@ -1,0 +1,43 @@
+// Predictor: u* = u^n + dt a^n, rho* = rho^n + dt (d rho/dt)^n, r* = r^n + dt u^n; the state at
+// the step's start is kept for the corrector.
+#import index
+#import params
+#import heat
+#import flow
+
+@group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
+@group(0) @binding(8) var<storage, read> sim: SimState;
+@group(0) @binding(9) var<storage, read_write> pos0: array<vec4<f32>>;
+@group(0) @binding(10) var<storage, read_write> vel0: array<vec4<f32>>;
+@group(0) @binding(11) var<storage, read_write> acc0: array<vec4<f32>>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    if (halted()) {
+        return;
+    }
+    let i = thread_index(gid, nwg);
+    if (i >= params.counts.x) {
+        return;
+    }
+    let inf = info[i];
+    if (!has(inf, MOBILE) || has(inf, REMOVED)) {
+        return;
+    }
+    let dt = sim.dt_flow;
+    let p = pos[i];
+    let v = vel[i];
+    let a = acc[i];
+    pos0[i] = p;
+    vel0[i] = v;
+    acc0[i] = a;
+    var rho = v.w;
+    if (flow.options.x == 0.0) {
+        rho = rho + dt * a.w;
+    }
+    vel[i] = vec4<f32>(v.xyz + dt * a.xyz, rho);
+    pos[i] = vec4<f32>(p.xyz + dt * v.xyz, p.w);
+}

@@ -1,0 +1,59 @@
+// Pressure that solid particles present to the liquid (after Adami, Hu and Adams 2012): the
+// Shepard average of the moving neighbours' pressures, extrapolated hydrostatically to the solid
+// particle, p_w = sum_f (p_f + rho_f g . (r_w - r_f)) W_wf / sum_f W_wf, and never below p0.
+// The solid itself does not move or compress; this is the boundary condition its liquid
+// neighbours feel. A solid with no moving neighbour keeps p0. pc[i].x is overwritten.
+#import index
+#import cells
+#import chunk
+#import kernel
+#import flags
+#import flow
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read_write> pc: array<vec2<f32>>;
+@group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
+@group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    if (halted()) {
+        return;
+    }
+    let t = thread_index(gid, nwg);
+    if (t >= chunk.count) {
+        return;
+    }
+    let i = chunk.first + t;
+    let inf = info[i];
+    if (has(inf, MOBILE) || has(inf, REMOVED) || !has(inf, NEAR_LIQUID)) {
+        return;
+    }
+    let pi = pos[i].xyz;
+    var sw = 0.0;
+    var sp = 0.0;
+    let a = nbr_offset[i] - chunk.base;
+    let b = nbr_offset[i + 1u] - chunk.base;
+    for (var k = a; k < b; k = k + 1u) {
+        let e = nbr_list[k];
+        let j = entry_index(e);
+        let infj = info[j];
+        if (!has(infj, MOBILE) || has(infj, REMOVED)) {
+            continue;
+        }
+        let d = pi - (pos[j].xyz + entry_shift(e));
+        let w = kernel_w(length(d));
+        if (w > 0.0) {
+            sw = sw + w;
+            sp = sp + (pc[j].x + vel[j].w * dot(flow.gravity.xyz, d)) * w;
+        }
+    }
+    let p0 = flow.gravity.w;
+    var p = p0;
+    if (sw > 0.0) {
+        p = max(sp / sw, p0);
+    }
+    pc[i] = vec2<f32>(p, pc[i].y);
+}

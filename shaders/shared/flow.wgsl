@@ -1,0 +1,65 @@
+// Melt-flow parameters and the flow's control flags (Rust: flow::gpu_types). Importing this file
+// binds the parameters at group 0 binding 25 and the flags at 26.
+#import flags
+#import material
+
+struct FlowParams {
+    // x: artificial sound speed c0 (m/s), y: Courant number K, z: Lennard-Jones strength D
+    // (m^2/s^2), w: Lennard-Jones r0 (m)
+    sound: vec4<f32>,
+    // xyz: gravity (m/s^2), w: ambient pressure p0 (Pa)
+    gravity: vec4<f32>,
+    // x: alpha, y: beta, z: eps of the artificial viscosity, w: (skin / 2)^2, the squared
+    // displacement after which neighbour lists are rebuilt (m^2)
+    viscosity: vec4<f32>,
+    // x: density by continuity (0) or summation (1), y: vapour as gas (1), z: Tait exponent,
+    // w: ratio of specific heats of the vapour
+    options: vec4<f32>,
+}
+
+// flow_flags[0]: a rebuild is pending (set during a step, acted on at the next step's start);
+// [1]: halted (no further flow kernel of this submission runs); [2]: error code (1: not a
+// number, 2: a particle left the domain); [3]: 1 + the input index of the particle at fault;
+// [4]: the clock reached its target.
+const FLAG_PENDING: u32 = 0u;
+const FLAG_HALT: u32 = 1u;
+const FLAG_ERROR: u32 = 2u;
+const FLAG_PARTICLE: u32 = 3u;
+const FLAG_TARGET: u32 = 4u;
+
+@group(0) @binding(25) var<uniform> flow: FlowParams;
+@group(0) @binding(26) var<storage, read_write> flow_flags: array<atomic<u32>, 8>;
+
+fn halted() -> bool {
+    return atomicLoad(&flow_flags[FLAG_HALT]) != 0u;
+}
+
+// Pressure (x, Pa) and sound speed (y, m/s) of a particle. Liquid: Tait in density with a
+// reference density that falls with temperature (DESIGN decision 2),
+//   p = B ((rho / rho_ref(T))^gamma - 1) + p0,  rho_ref = rho* - A (T - T_m),  B = rho* c0^2 / gamma.
+// Vapour (vapour = "gas"): ideal gas p = rho R_s T. Solid: p0 (decision 7).
+fn equation_of_state(m: Material, rho: f32, t: f32, mobile: bool) -> vec2<f32> {
+    let p0 = flow.gravity.w;
+    let c0 = flow.sound.x;
+    if (!mobile) {
+        return vec2<f32>(p0, c0);
+    }
+    if (flow.options.y == 1.0 && t > m.melt.y) {
+        let rs = m.extra.y;
+        return vec2<f32>(rho * rs * t, sqrt(flow.options.w * rs * t));
+    }
+    let gamma = flow.options.z;
+    let rho_star = m.gas.w;
+    let rho_ref = rho_star - m.extra.x * max(t - m.melt.x, 0.0);
+    let b = rho_star * c0 * c0 / gamma;
+    return vec2<f32>(b * (pow(rho / rho_ref, gamma) - 1.0) + p0, c0);
+}
+
+// Whether a particle in state H moves with the flow: liquid (at least half molten) or vapour,
+// unless it belongs to a fixed or rigid body.
+fn is_mobile(m: Material, h: f32, inf: u32) -> bool {
+    if (has(inf, FIXED) || has(inf, RIGID)) {
+        return false;
+    }
+    return liquid_fraction(m, h) >= 0.5;
+}

@@ -1,0 +1,6 @@
+//! Melt flow: weakly compressible SPH (seed eq. 3) on the GPU.
+
+pub mod gpu_types;
+pub mod solver;
+
+pub use solver::{BatchEnd, FlowFault, FlowSolver};

@@ -1,0 +1,92 @@
+//! Dam break against Martin and Moyce's surge-front measurements, and a long run for stability.
+
+mod common;
+
+use ebweld::case;
+use ebweld::sim::Simulation;
+use ebweld::validation::dambreak;
+use std::io::Write;
+
+const DATA: &str = include_str!("data/dambreak_front.csv");
+
+fn surge_front(density: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
+    let gpu = common::gpu();
+    let a: f64 = 0.1;
+    let data = dambreak::experiment(DATA);
+    let scale = (2.0 * 9.81 / a).sqrt();
+    let end = data.last().unwrap().0 / scale;
+    let text = dambreak::case_text(a, 20, end, &format!("density = \"{density}\""));
+    let mut sim = Simulation::new(&gpu, case::from_str(&text, "dambreak.toml").unwrap()).unwrap();
+    let mut track = Vec::new();
+    let mut sq = 0.0;
+    for &(t_star, z_exp) in &data {
+        sim.advance_to(&gpu, t_star / scale, None, &mut |_| {})
+            .unwrap();
+        let z = dambreak::front(&sim.snapshot(&gpu)) / a;
+        sq += ((z - z_exp) / z_exp).powi(2);
+        track.push((t_star, z, z_exp));
+    }
+    ((sq / data.len() as f64).sqrt(), track, sim.flow_steps)
+}
+
+#[test]
+fn surge_front_follows_martin_and_moyce() {
+    let (rms, track, steps) = surge_front("continuity");
+    let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("dambreak_front.csv");
+    let mut f = std::fs::File::create(&path).unwrap();
+    writeln!(f, "T,Z_sph,Z_experiment").unwrap();
+    for (t, z, e) in &track {
+        writeln!(f, "{t:.4},{z:.4},{e:.4}").unwrap();
+    }
+    println!("front track written to {}", path.display());
+    for (t, z, e) in &track {
+        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
+    }
+    println!("continuity density: RMS relative error of the front {rms:.3} over {steps} steps");
+    assert!(rms <= 0.10, "front RMS error {rms:.3}");
+}
+
+#[test]
+#[ignore]
+fn surge_front_with_summation_density() {
+    let (rms, track, steps) = surge_front("summation");
+    for (t, z, e) in &track {
+        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
+    }
+    println!("summation density: RMS relative error of the front {rms:.3} over {steps} steps");
+}
+
+#[test]
+fn twenty_thousand_steps_stay_finite_and_inside() {
+    let gpu = common::gpu();
+    let a = 0.1;
+    // Coarse (10 particles across the column) and long: the surge hits the far wall, runs up
+    // and sloshes back.
+    let text = dambreak::case_text(a, 10, 10.0, "");
+    let mut sim = Simulation::new(&gpu, case::from_str(&text, "dambreak.toml").unwrap()).unwrap();
+    let mut t = 0.0;
+    while sim.flow_steps < 20_000 {
+        t += 0.25;
+        // A fault (not a number, a particle leaving the domain) is an error here.
+        sim.advance_to(&gpu, t, None, &mut |_| {}).unwrap();
+    }
+    let snap = sim.snapshot(&gpu);
+    let lo = sim.case.domain_min;
+    let hi = sim.case.domain_max;
+    let outside = (0..snap.len())
+        .filter(|&i| (0..3).any(|k| snap.pos[i][k] < lo[k] || snap.pos[i][k] > hi[k]))
+        .count();
+    let finite = snap
+        .pos
+        .iter()
+        .zip(&snap.velocity)
+        .all(|(p, v)| p.iter().chain(v.iter()).all(|x| x.is_finite()));
+    let s = sim.read_sim(&gpu);
+    println!(
+        "{} flow steps to t = {:.3} s, {} neighbour rebuilds, kinetic energy now {:.3e} J, \
+         {outside} particles outside the domain, all finite: {finite}",
+        sim.flow_steps, sim.time, sim.rebuilds, s.kinetic
+    );
+    assert!(finite);
+    assert_eq!(outside, 0);
+}
