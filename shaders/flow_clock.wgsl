@@ -15,18 +15,24 @@ var<workgroup> stop: u32;
 @compute @workgroup_size(RWG)
 fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
     if (lid.x == 0u) {
-        stop = atomicLoad(&flow_flags[FLAG_HALT]);
+        stop = 0u;
+        if (step_blocked()) {
+            // The step does not run: halt the kernels after the clock too.
+            atomicStore(&flow_flags[FLAG_HALT], 1u);
+            stop = 1u;
+        }
     }
     if (workgroupUniformLoad(&stop) != 0u) {
         return;
     }
-    let s = fold(lid.x, partial_count(params.counts.x));
+    let s = fold(lid.x, partial_count(flow.counts.x));
     if (lid.x != 0u) {
         return;
     }
     let left = sim.target_time - sim.time;
     var dt = left;
     if (s.y > 0.0) {
+        sim.dt_allowed = -s.w;
         dt = min(-s.w, left);
     }
     // Within a thousandth of a step of the target counts as there.

@@ -6,25 +6,26 @@
 #import kernel
 #import flow
 
+// Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
+override AFTER_CLOCK: bool = false;
+
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if (halted()) {
+    if ((AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked())) {
         return;
     }
     let t = thread_index(gid, nwg);
     if (t >= chunk.count) {
         return;
     }
-    let i = chunk.first + t;
-    if (!has(info[i], MOBILE) || has(info[i], REMOVED)) {
-        return;
-    }
+    let i = mobile_idx[chunk.first + t];
     let pi = pos[i];
     var rho = pi.w * kernel_w(0.0);
     let a = nbr_offset[i] - chunk.base;

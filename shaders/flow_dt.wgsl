@@ -9,10 +9,10 @@
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
-@group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read> pc: array<vec2<f32>>;
 @group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
 @group(0) @binding(7) var<storage, read_write> partials: array<vec4<f32>>;
+@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 
 var<workgroup> stop: u32;
 
@@ -20,7 +20,7 @@ var<workgroup> stop: u32;
 fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
         @builtin(num_workgroups) nwg: vec3<u32>) {
     if (lid.x == 0u) {
-        stop = atomicLoad(&flow_flags[FLAG_HALT]);
+        stop = select(0u, 1u, step_blocked());
     }
     if (workgroupUniformLoad(&stop) != 0u) {
         return;
@@ -29,19 +29,17 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     let h = params.sph.x;
     var v = REDUCE_ZERO;
     for (var e = 0u; e < RSPAN; e = e + 1u) {
-        let i = span_index(g, e, lid.x);
-        if (i < params.counts.x) {
-            let inf = info[i];
-            if (has(inf, MOBILE) && !has(inf, REMOVED)) {
-                let u = vel[i].xyz;
-                let speed = length(u);
-                let a = length(acc[i].xyz);
-                var dt = flow.sound.y * h / (pc[i].y + speed);
-                if (a > 0.0) {
-                    dt = min(dt, 0.25 * sqrt(h / a));
-                }
-                v = combine(v, vec4<f32>(0.5 * pos[i].w * speed * speed, 1.0, 0.0, -dt));
+        let t = span_index(g, e, lid.x);
+        if (t < flow.counts.x) {
+            let i = mobile_idx[t];
+            let u = vel[i].xyz;
+            let speed = length(u);
+            let a = length(acc[i].xyz);
+            var dt = flow.sound.y * h / (pc[i].y + speed);
+            if (a > 0.0) {
+                dt = min(dt, 0.25 * sqrt(h / a));
             }
+            v = combine(v, vec4<f32>(0.5 * pos[i].w * speed * speed, 1.0, 0.0, -dt));
         }
     }
     let total = workgroup_reduce(lid.x, v);

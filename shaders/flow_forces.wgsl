@@ -5,7 +5,7 @@
 // Lennard-Jones force only: artificial
 // viscosity against fixed particles would be a wall friction of order alpha c0 h, far above a
 // melt's real viscosity (with it the dam-break front lagged the experiment by 23% at T = 3.3).
-// acc[i] = (du/dt, d rho/dt). Particles that do not move get zeros.
+// acc[i] = (du/dt, d rho/dt), for the moving particles (the index list mobile_idx).
 #import index
 #import cells
 #import chunk
@@ -13,29 +13,28 @@
 #import flags
 #import flow
 
+// Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
+override AFTER_CLOCK: bool = false;
+
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read> pc: array<vec2<f32>>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(6) var<storage, read_write> acc: array<vec4<f32>>;
+@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if (halted()) {
+    if ((AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked())) {
         return;
     }
     let t = thread_index(gid, nwg);
     if (t >= chunk.count) {
         return;
     }
-    let i = chunk.first + t;
-    let inf = info[i];
-    if (!has(inf, MOBILE) || has(inf, REMOVED)) {
-        acc[i] = vec4<f32>(0.0);
-        return;
-    }
+    let i = mobile_idx[chunk.first + t];
     let pi = pos[i];
     let vi = vel[i];
     let pci = pc[i];

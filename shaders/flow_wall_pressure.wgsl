@@ -2,7 +2,7 @@
 // Shepard average of the moving neighbours' pressures, extrapolated hydrostatically to the solid
 // particle, p_w = sum_f (p_f + rho_f g . (r_w - r_f)) W_wf / sum_f W_wf, and never below p0.
 // The solid itself does not move or compress; this is the boundary condition its liquid
-// neighbours feel. A solid with no moving neighbour keeps p0. pc[i].x is overwritten.
+// neighbours feel, for the solids next to moving particles (the index list wall_idx).
 #import index
 #import cells
 #import chunk
@@ -10,27 +10,27 @@
 #import flags
 #import flow
 
+// Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
+override AFTER_CLOCK: bool = false;
+
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read_write> pc: array<vec2<f32>>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(17) var<storage, read> wall_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if (halted()) {
+    if ((AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked())) {
         return;
     }
     let t = thread_index(gid, nwg);
     if (t >= chunk.count) {
         return;
     }
-    let i = chunk.first + t;
-    let inf = info[i];
-    if (has(inf, MOBILE) || has(inf, REMOVED) || !has(inf, NEAR_LIQUID)) {
-        return;
-    }
+    let i = wall_idx[chunk.first + t];
     let pi = pos[i].xyz;
     var sw = 0.0;
     var sp = 0.0;

@@ -15,12 +15,20 @@ struct FlowParams {
     // x: density by continuity (0) or summation (1), y: vapour as gas (1), z: Tait exponent,
     // w: ratio of specific heats of the vapour
     options: vec4<f32>,
+    // x: time over which a particle's reference density follows a change of its thermal state
+    // (s): one heat step's worth of flow, so what a heat step melts swells over the next one
+    relax: vec4<f32>,
+    // x: moving particles, y: solid particles next to them (the lengths of the index lists
+    // the flow kernels run over)
+    counts: vec4<u32>,
 }
 
-// flow_flags[0]: a rebuild is pending (set during a step, acted on at the next step's start);
-// [1]: halted (no further flow kernel of this submission runs); [2]: error code (1: not a
-// number, 2: a particle left the domain); [3]: 1 + the input index of the particle at fault;
-// [4]: the clock reached its target.
+// flow_flags[0]: a rebuild is pending (set during a step by the corrector); [1]: halted (no
+// further flow kernel of this submission runs); [2]: error code (1: not a number, 2: a particle
+// left the domain); [3]: 1 + the input index of the particle at fault; [4]: the clock reached
+// its target. A step's kernels before the clock do not start while a rebuild is pending, the
+// target reached or an error raised; the clock then halts the rest, so a step either runs
+// whole or not at all.
 const FLAG_PENDING: u32 = 0u;
 const FLAG_HALT: u32 = 1u;
 const FLAG_ERROR: u32 = 2u;
@@ -30,15 +38,37 @@ const FLAG_TARGET: u32 = 4u;
 @group(0) @binding(25) var<uniform> flow: FlowParams;
 @group(0) @binding(26) var<storage, read_write> flow_flags: array<atomic<u32>, 8>;
 
+// For kernels after the clock in a step.
 fn halted() -> bool {
-    return atomicLoad(&flow_flags[FLAG_HALT]) != 0u;
+    return atomicLoad(&flow_flags[FLAG_HALT]) != 0u || atomicLoad(&flow_flags[FLAG_ERROR]) != 0u;
 }
 
-// Pressure (x, Pa) and sound speed (y, m/s) of a particle. Liquid: Tait in density with a
-// reference density that falls with temperature (DESIGN decision 2),
-//   p = B ((rho / rho_ref(T))^gamma - 1) + p0,  rho_ref = rho* - A (T - T_m),  B = rho* c0^2 / gamma.
+// For kernels before the clock: also a pending rebuild or a reached target stops them.
+fn step_blocked() -> bool {
+    return halted() || atomicLoad(&flow_flags[FLAG_PENDING]) != 0u
+        || atomicLoad(&flow_flags[FLAG_TARGET]) != 0u;
+}
+
+// Particle index of thread t of a kernel over the moving particles.
+
+// Reference density of the liquid (DESIGN decision 2): rho* - A (T - T_m) above melting. On the
+// melting plateau, where a particle starts to flow at half molten, it goes from the solid
+// density to rho* as the second half of its latent heat goes in, so melting swells the melt
+// gradually instead of releasing the solid-liquid density difference as a pressure jump.
+fn reference_density(m: Material, t: f32, f: f32) -> f32 {
+    let rho_star = m.gas.w;
+    if (f < 1.0) {
+        let s = clamp(2.0 * f - 1.0, 0.0, 1.0);
+        return mix(m.gas.z, rho_star, s);
+    }
+    return rho_star - m.extra.x * max(t - m.melt.x, 0.0);
+}
+
+// Pressure (x, Pa) and sound speed (y, m/s) of a particle. Liquid: Tait in density against the
+// particle's current reference density (see flow_eos.wgsl),
+//   p = B ((rho / rho_ref)^gamma - 1) + p0,  B = rho* c0^2 / gamma.
 // Vapour (vapour = "gas"): ideal gas p = rho R_s T. Solid: p0 (decision 7).
-fn equation_of_state(m: Material, rho: f32, t: f32, mobile: bool) -> vec2<f32> {
+fn equation_of_state(m: Material, rho: f32, t: f32, rho_ref: f32, mobile: bool) -> vec2<f32> {
     let p0 = flow.gravity.w;
     let c0 = flow.sound.x;
     if (!mobile) {
@@ -49,9 +79,7 @@ fn equation_of_state(m: Material, rho: f32, t: f32, mobile: bool) -> vec2<f32> {
         return vec2<f32>(rho * rs * t, sqrt(flow.options.w * rs * t));
     }
     let gamma = flow.options.z;
-    let rho_star = m.gas.w;
-    let rho_ref = rho_star - m.extra.x * max(t - m.melt.x, 0.0);
-    let b = rho_star * c0 * c0 / gamma;
+    let b = m.gas.w * c0 * c0 / gamma;
     return vec2<f32>(b * (pow(rho / rho_ref, gamma) - 1.0) + p0, c0);
 }
 

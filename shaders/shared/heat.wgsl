@@ -45,7 +45,9 @@ struct SimState {
     boundary: vec2<f32>,
     evaporated: vec2<f32>,
     evaporated_mass: vec2<f32>,
-    _pad2: vec2<f32>,
+    // the flow step the stability criteria allowed last, before any cut to land on a target (s)
+    dt_allowed: f32,
+    _pad2: f32,
     // flow: the clock stops at this time (s), flow steps taken, kinetic energy of the moving
     // particles (J) and their number, after the last flow step
     target_time: f32,

@@ -201,6 +201,18 @@ impl Material {
         ((h - self.h_melt_start()) / self.latent_heat_fusion).clamp(0.0, 1.0)
     }
 
+    /// The liquid's reference density at T with liquid fraction f (kg/m^3): CPU twin of
+    /// `reference_density` in shaders/shared/flow.wgsl.
+    pub fn reference_density(&self, t: f64, f: f64) -> f64 {
+        if f < 1.0 {
+            let s = (2.0 * f - 1.0).clamp(0.0, 1.0);
+            self.solid_density + s * (self.liquid_density - self.solid_density)
+        } else {
+            self.liquid_density
+                - self.liquid_density_slope * (t - self.melting_temperature).max(0.0)
+        }
+    }
+
     /// Largest thermal diffusivity over the table and the liquid (m^2/s): sets the step size.
     pub fn max_diffusivity(&self) -> f64 {
         let solid = self

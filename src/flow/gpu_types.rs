@@ -11,6 +11,8 @@ pub struct FlowParams {
     pub gravity: [f32; 4],
     pub viscosity: [f32; 4],
     pub options: [f32; 4],
+    pub relax: [f32; 4],
+    pub counts: [u32; 4],
 }
 
 /// Monaghan's artificial viscosity as the seed gives it.
@@ -32,6 +34,17 @@ pub const LJ_RANGE: f64 = 0.5;
 /// Monaghan (1994) sizes it (he takes 5 g H for a column of height H); we take 5 v^2.
 pub fn lennard_jones_strength(case: &Case) -> f64 {
     5.0 * estimate::expected_velocity(case).powi(2)
+}
+
+/// Time over which a moving particle's reference density follows its thermal state (s): the
+/// heat step, at least 20 acoustic steps.
+pub fn relax_time(case: &Case) -> f64 {
+    let acoustic = 20.0 * case.h / estimate::sound_speed(case);
+    if case.spec.physics.conduction {
+        estimate::heat_dt(case).max(acoustic)
+    } else {
+        acoustic
+    }
 }
 
 pub fn flow_params(case: &Case) -> FlowParams {
@@ -67,6 +80,8 @@ pub fn flow_params(case: &Case) -> FlowParams {
             TAIT_GAMMA as f32,
             GAS_GAMMA as f32,
         ],
+        relax: [relax_time(case) as f32, 0.0, 0.0, 0.0],
+        counts: [0; 4],
     }
 }
 
@@ -78,7 +93,7 @@ mod tests {
             super::FlowParams,
             "flow_forces",
             "FlowParams",
-            [sound, gravity, viscosity, options]
+            [sound, gravity, viscosity, options, relax, counts]
         );
     }
 }

@@ -1,12 +1,19 @@
 //! Weakly compressible SPH for the melt (and vapour) on the GPU: predictor-corrector steps,
 //! the time step reduced on the GPU, steps recorded in batches that halt themselves when the
 //! neighbour lists need a rebuild or the clock reaches its target.
+//!
+//! Only the moving particles, and the solids next to them, take part: index lists of both are
+//! compacted on the GPU after every neighbour rebuild and phase change, and every flow kernel
+//! runs over them, so a weld whose melt pool is a few thousand particles of millions pays for
+//! the melt pool.
 
 use super::gpu_types::{flow_params, FlowParams};
 use crate::case::{spec::DensityMethod, Case};
+use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState};
-use crate::neighbours::{list::PairBindings, Neighbours};
+use crate::neighbours::list::{PairBindings, Subset};
+use crate::neighbours::Neighbours;
 use std::rc::Rc;
 
 /// Flag words (shaders/shared/flow.wgsl).
@@ -15,32 +22,54 @@ const FLAG_ERROR: usize = 2;
 const FLAG_PARTICLE: usize = 3;
 const FLAG_TARGET: usize = 4;
 
+/// A kernel used before and after the clock in a step: two pipelines.
+struct Twice {
+    before: Rc<Kernel>,
+    after: Rc<Kernel>,
+}
+
+impl Twice {
+    fn new(gpu: &Gpu, stage: &str) -> Twice {
+        Twice {
+            before: gpu.kernel(stage, &[("AFTER_CLOCK", 0.0)]),
+            after: gpu.kernel(stage, &[("AFTER_CLOCK", 1.0)]),
+        }
+    }
+}
+
 struct Kernels {
-    gate: Rc<Kernel>,
-    eos: Rc<Kernel>,
-    density: Rc<Kernel>,
-    forces: Rc<Kernel>,
+    eos: Twice,
+    density: Twice,
+    forces: Twice,
+    wall: Twice,
     dt: Rc<Kernel>,
     clock: Rc<Kernel>,
     predict: Rc<Kernel>,
     correct: Rc<Kernel>,
     phase: Rc<Kernel>,
-    wall: Rc<Kernel>,
     near: Rc<Kernel>,
+    mark: Rc<Kernel>,
+    scatter: Rc<Kernel>,
 }
 
+/// Bindings that follow the particle arrays and the neighbour list.
 struct Bound {
-    gate: Bindings,
-    eos: Bindings,
+    eos: [Bindings; 2],
     dt: Bindings,
     clock: Bindings,
     predict: Bindings,
     correct: Bindings,
     phase: Bindings,
-    density: PairBindings,
-    forces: PairBindings,
-    wall: PairBindings,
+    mark: Bindings,
+    scatter: Bindings,
     near: PairBindings,
+}
+
+/// Bindings of the pair kernels over the index lists, remade at every compaction.
+struct SubsetBound {
+    density: [PairBindings; 2],
+    forces: [PairBindings; 2],
+    wall: [PairBindings; 2],
 }
 
 /// Why a batch of flow steps ended.
@@ -73,9 +102,19 @@ pub struct FlowSolver {
     vel0: wgpu::Buffer,
     pos0: wgpu::Buffer,
     pos_build: wgpu::Buffer,
+    mark_mobile: wgpu::Buffer,
+    mark_wall: wgpu::Buffer,
+    mobile_idx: wgpu::Buffer,
+    wall_idx: wgpu::Buffer,
+    scan_kernels: ScanKernels,
+    scans: [Scan; 2],
+    /// moving particles, and solids next to them
+    pub mobile: u32,
+    pub walls: u32,
     summation: bool,
     k: Kernels,
     b: Option<Bound>,
+    sb: Option<SubsetBound>,
     staging: Staging,
     /// steps per submission, adapted to the last step size
     batch: u32,
@@ -87,6 +126,14 @@ impl FlowSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32) -> FlowSolver {
         let params = flow_params(case);
         let v4 = |label: &str| buffer::storage_zeroed(gpu, label, n as u64 * 16);
+        let words = |label: &str, k: u64| buffer::storage_zeroed(gpu, label, k * 4);
+        let mark_mobile = words("mark mobile", n as u64 + 1);
+        let mark_wall = words("mark wall", n as u64 + 1);
+        let scan_kernels = ScanKernels::new(gpu);
+        let scans = [
+            Scan::new(gpu, &scan_kernels, &mark_mobile, n + 1),
+            Scan::new(gpu, &scan_kernels, &mark_wall, n + 1),
+        ];
         FlowSolver {
             n,
             params,
@@ -98,21 +145,31 @@ impl FlowSolver {
             vel0: v4("vel0"),
             pos0: v4("pos0"),
             pos_build: v4("pos at build"),
+            mark_mobile,
+            mark_wall,
+            mobile_idx: words("mobile indices", n as u64),
+            wall_idx: words("wall indices", n as u64),
+            scan_kernels,
+            scans,
+            mobile: 0,
+            walls: 0,
             summation: case.spec.flow.density == DensityMethod::Summation,
             k: Kernels {
-                gate: gpu.kernel("flow_gate", &[]),
-                eos: gpu.kernel("flow_eos", &[]),
-                density: gpu.kernel("flow_density", &[]),
-                forces: gpu.kernel("flow_forces", &[]),
+                eos: Twice::new(gpu, "flow_eos"),
+                density: Twice::new(gpu, "flow_density"),
+                forces: Twice::new(gpu, "flow_forces"),
+                wall: Twice::new(gpu, "flow_wall_pressure"),
                 dt: gpu.kernel("flow_dt", &[]),
                 clock: gpu.kernel("flow_clock", &[]),
                 predict: gpu.kernel("flow_predict", &[]),
                 correct: gpu.kernel("flow_correct", &[]),
                 phase: gpu.kernel("phase", &[]),
-                wall: gpu.kernel("flow_wall_pressure", &[]),
                 near: gpu.kernel("flow_near", &[]),
+                mark: gpu.kernel("flow_mark", &[]),
+                scatter: gpu.kernel("flow_scatter", &[]),
             },
             b: None,
+            sb: None,
             staging: Staging::new(gpu, 32 + SIM_BYTES),
             batch: 4,
         }
@@ -139,37 +196,41 @@ impl FlowSolver {
             ("thermal", (&st.thermal).into()),
             ("enthalpy", (&st.enthalpy).into()),
             ("id", (&st.id).into()),
+            ("rho_ref", (&st.rho_ref).into()),
             ("pc", (&self.pc).into()),
             ("acc", (&self.acc).into()),
             ("acc0", (&self.acc0).into()),
             ("vel0", (&self.vel0).into()),
             ("pos0", (&self.pos0).into()),
             ("pos_build", (&self.pos_build).into()),
+            ("mark_mobile", (&self.mark_mobile).into()),
+            ("mark_wall", (&self.mark_wall).into()),
+            ("mobile_idx", (&self.mobile_idx).into()),
+            ("wall_idx", (&self.wall_idx).into()),
         ]
     }
 
     fn refresh(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours, heat: &HeatSolver) {
         if let Some(b) = &self.b {
-            if !b.forces.is_stale(&nb.list) {
+            if !b.near.is_stale(&nb.list) {
                 return;
             }
         }
         let pool = self.pool(st, nb, heat);
         let one = |k: &Kernel| k.bind(gpu, &pool);
         let b = Bound {
-            gate: one(&self.k.gate),
-            eos: one(&self.k.eos),
+            eos: [one(&self.k.eos.before), one(&self.k.eos.after)],
             dt: one(&self.k.dt),
             clock: one(&self.k.clock),
             predict: one(&self.k.predict),
             correct: one(&self.k.correct),
             phase: one(&self.k.phase),
-            density: nb.list.bind_pairs(gpu, &self.k.density, &pool),
-            forces: nb.list.bind_pairs(gpu, &self.k.forces, &pool),
-            wall: nb.list.bind_pairs(gpu, &self.k.wall, &pool),
+            mark: one(&self.k.mark),
+            scatter: one(&self.k.scatter),
             near: nb.list.bind_pairs(gpu, &self.k.near, &pool),
         };
         self.b = Some(b);
+        self.sb = None;
     }
 
     /// Marks which particles move (from their enthalpies), at the start of a run.
@@ -184,19 +245,89 @@ impl FlowSolver {
         let mut rec = Recorder::new(gpu, None);
         rec.dispatch(&self.k.phase, &self.b.as_ref().unwrap().phase, self.n);
         rec.submit();
-        self.mark_near(gpu, st, nb, heat);
+        self.phases_changed(gpu, st, nb, heat);
     }
 
-    /// Marks the solid particles next to moving ones; after rebuilds and phase changes.
-    pub fn mark_near(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours, heat: &HeatSolver) {
+    /// After a phase change (a heat step) or a rebuild: marks the solids next to the liquid
+    /// and compacts the index lists the flow kernels run over.
+    pub fn phases_changed(
+        &mut self,
+        gpu: &Gpu,
+        st: &ParticleState,
+        nb: &Neighbours,
+        heat: &HeatSolver,
+    ) {
         self.refresh(gpu, st, nb, heat);
+        let b = self.b.as_ref().unwrap();
         let mut rec = Recorder::new(gpu, None);
-        self.b.as_ref().unwrap().near.record(&mut rec, &self.k.near);
+        b.near.record(&mut rec, &self.k.near);
+        rec.clear(&self.mark_mobile);
+        rec.clear(&self.mark_wall);
+        rec.dispatch(&self.k.mark, &b.mark, self.n);
+        for s in &self.scans {
+            s.record(&mut rec, &self.scan_kernels);
+        }
+        rec.dispatch(&self.k.scatter, &b.scatter, self.n);
+        rec.copy_range(
+            &self.mark_mobile,
+            self.n as u64 * 4,
+            self.staging.buffer(),
+            0,
+            4,
+        );
+        rec.copy_range(
+            &self.mark_wall,
+            self.n as u64 * 4,
+            self.staging.buffer(),
+            4,
+            4,
+        );
         rec.submit();
+        let counts: Vec<u32> = self.staging.read(gpu, 8);
+        self.mobile = counts[0];
+        self.walls = counts[1];
+        self.params.counts = [self.mobile, self.walls, 0, 0];
+        buffer::write(gpu, &self.params_buf, &[self.params]);
+        self.bind_subsets(gpu, st, nb, heat);
+    }
+
+    fn bind_subsets(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours, heat: &HeatSolver) {
+        let chunked = nb.list.chunks.len() > 1;
+        let mobile: Vec<u32> = if chunked {
+            buffer::read(gpu, &self.mobile_idx, 0, self.mobile as u64)
+        } else {
+            Vec::new()
+        };
+        let walls: Vec<u32> = if chunked {
+            buffer::read(gpu, &self.wall_idx, 0, self.walls as u64)
+        } else {
+            Vec::new()
+        };
+        fn subset(chunked: bool, idx: &[u32], n: u32) -> Subset<'_> {
+            if chunked {
+                Subset::Indices(idx)
+            } else {
+                Subset::Len(n)
+            }
+        }
+        let pool = self.pool(st, nb, heat);
+        let both = |t: &Twice, idx: &[u32], n: u32| {
+            [
+                nb.list
+                    .bind_pairs_subset(gpu, &t.before, &pool, subset(chunked, idx, n)),
+                nb.list
+                    .bind_pairs_subset(gpu, &t.after, &pool, subset(chunked, idx, n)),
+            ]
+        };
+        self.sb = Some(SubsetBound {
+            density: both(&self.k.density, &mobile, self.mobile),
+            forces: both(&self.k.forces, &mobile, self.mobile),
+            wall: both(&self.k.wall, &walls, self.walls),
+        });
     }
 
     /// After a neighbour rebuild: positions are the new reference for the skin test; flags
-    /// clear.
+    /// clear; the index lists are remade for the new particle order.
     pub fn after_rebuild(
         &mut self,
         gpu: &Gpu,
@@ -208,29 +339,38 @@ impl FlowSolver {
         let mut rec = Recorder::new(gpu, None);
         rec.copy(&st.pos, &self.pos_build, self.n as u64 * 16);
         rec.clear(&self.flags);
-        self.b.as_ref().unwrap().near.record(&mut rec, &self.k.near);
         rec.submit();
+        self.phases_changed(gpu, st, nb, heat);
     }
 
-    fn record_rates(&self, rec: &mut Recorder) {
+    /// The rates (density, wall pressure, pressure, forces) before (k = 0) or after (k = 1) the
+    /// clock in a step.
+    fn record_rates(&self, rec: &mut Recorder, k: usize) {
         let b = self.b.as_ref().unwrap();
+        let sb = self.sb.as_ref().unwrap();
+        let pick = |t: &Twice| {
+            if k == 0 {
+                t.before.clone()
+            } else {
+                t.after.clone()
+            }
+        };
         if self.summation {
-            b.density.record(rec, &self.k.density);
+            sb.density[k].record(rec, &pick(&self.k.density));
         }
-        rec.dispatch(&self.k.eos, &b.eos, self.n);
-        b.wall.record(rec, &self.k.wall);
-        b.forces.record(rec, &self.k.forces);
+        rec.dispatch(&pick(&self.k.eos), &b.eos[k], self.mobile);
+        sb.wall[k].record(rec, &pick(&self.k.wall));
+        sb.forces[k].record(rec, &pick(&self.k.forces));
     }
 
     fn record_step(&self, rec: &mut Recorder) {
         let b = self.b.as_ref().unwrap();
-        rec.dispatch_groups(&self.k.gate, &b.gate, (1, 1, 1));
-        self.record_rates(rec);
-        rec.dispatch_reduce(&self.k.dt, &b.dt, self.n);
+        self.record_rates(rec, 0);
+        rec.dispatch_reduce(&self.k.dt, &b.dt, self.mobile);
         rec.dispatch_groups(&self.k.clock, &b.clock, (1, 1, 1));
-        rec.dispatch(&self.k.predict, &b.predict, self.n);
-        self.record_rates(rec);
-        rec.dispatch(&self.k.correct, &b.correct, self.n);
+        rec.dispatch(&self.k.predict, &b.predict, self.mobile);
+        self.record_rates(rec, 1);
+        rec.dispatch(&self.k.correct, &b.correct, self.mobile);
     }
 
     /// Runs flow steps until the clock reaches `target` (s) or the lists need a rebuild, at most
@@ -247,6 +387,9 @@ impl FlowSolver {
         timer: Option<&Timer>,
     ) -> Result<(BatchEnd, SimState), FlowFault> {
         self.refresh(gpu, st, nb, heat);
+        if self.sb.is_none() {
+            self.bind_subsets(gpu, st, nb, heat);
+        }
         gpu.queue.write_buffer(
             &heat.sim,
             crate::heat::gpu_types::TARGET_TIME_OFFSET,

@@ -24,6 +24,8 @@ pub struct ParticleState {
     pub exchange: wgpu::Buffer,
     /// index in the input order, so outputs can undo the cell sort
     pub id: wgpu::Buffer,
+    /// the liquid's reference density (kg/m^3), following its thermal state (flow_eos.wgsl)
+    pub rho_ref: wgpu::Buffer,
     /// free-surface correction tensors, two vec4 per particle (not kept in cell order:
     /// recomputed after every sort)
     pub corr: wgpu::Buffer,
@@ -32,22 +34,34 @@ pub struct ParticleState {
 impl ParticleState {
     pub fn upload(gpu: &Gpu, case: &Case, set: &ParticleSet) -> ParticleState {
         let n = set.len() as u32;
+        let material = |info: u32| {
+            &case.materials[(info >> crate::particles::flags::MATERIAL_SHIFT & 0xff) as usize]
+        };
         let h: Vec<[f32; 2]> = set
             .info
             .iter()
             .zip(&set.temperature)
             .map(|(&info, &t)| {
-                let m = &case.materials
-                    [(info >> crate::particles::flags::MATERIAL_SHIFT & 0xff) as usize];
-                let h = m.enthalpy(t as f64) as f32;
+                let h = material(info).enthalpy(t as f64) as f32;
                 [h, h]
             })
             .collect();
         let h0: Vec<f32> = h.iter().map(|v| v[0]).collect();
+        // The heat kernels refine dH/dT and the conductivity; T and the liquid fraction matter
+        // from the start (phases, the equation of state).
         let thermal: Vec<[f32; 4]> = set
-            .temperature
+            .info
             .iter()
-            .map(|&t| [t, 1.0, 1.0, 0.0])
+            .zip(&h0)
+            .zip(&set.temperature)
+            .map(|((&info, &h), &t)| [t, 1.0, 1.0, material(info).liquid_fraction(h as f64) as f32])
+            .collect();
+        // The liquid's reference density starts where the initial state puts it.
+        let rho_ref: Vec<f32> = set
+            .info
+            .iter()
+            .zip(&thermal)
+            .map(|(&info, th)| material(info).reference_density(th[0] as f64, th[3] as f64) as f32)
             .collect();
         let ids: Vec<u32> = (0..n).collect();
         ParticleState {
@@ -61,6 +75,7 @@ impl ParticleState {
             peak: buffer::storage_init(gpu, "peak", &set.temperature),
             exchange: buffer::storage_zeroed(gpu, "exchange", n as u64 * 8),
             id: buffer::storage_init(gpu, "id", &ids),
+            rho_ref: buffer::storage_init(gpu, "rho_ref", &rho_ref),
             corr: buffer::storage_zeroed(gpu, "corr", n as u64 * 32),
         }
     }
@@ -76,6 +91,7 @@ impl ParticleState {
             (&self.thermal, 4),
             (&self.peak, 1),
             (&self.exchange, 2),
+            (&self.rho_ref, 1),
             (&self.id, 1),
         ]
     }

@@ -5,6 +5,13 @@
 use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder, Res};
 use std::rc::Rc;
 
+/// The particles a subset pair kernel visits: their sorted indices, or only their number when
+/// the list has a single chunk.
+pub enum Subset<'a> {
+    Len(u32),
+    Indices(&'a [u32]),
+}
+
 /// Particles `first .. first + count`, whose entries lie in `base .. base + entries`.
 pub struct Chunk {
     pub first: u32,
@@ -50,6 +57,8 @@ pub struct NeighbourList {
 pub struct PairBindings {
     generation: u64,
     per_chunk: Vec<(Bindings, u32)>,
+    /// chunk parameters made for this binding (subsets of particles)
+    _uniforms: Vec<wgpu::Buffer>,
 }
 
 impl PairBindings {
@@ -291,6 +300,53 @@ impl NeighbourList {
         PairBindings {
             generation: self.generation,
             per_chunk,
+            _uniforms: Vec::new(),
+        }
+    }
+
+    /// Bind groups of a pair kernel that runs over a subset of the particles, listed by index
+    /// (ascending) in a buffer the kernel reads as `idx[chunk.first + t]`: `indices` is that
+    /// list (or just its length when the list has one chunk) for splitting it by chunk.
+    pub fn bind_pairs_subset(
+        &self,
+        gpu: &Gpu,
+        kernel: &Kernel,
+        shared: &[(&str, Res)],
+        indices: Subset,
+    ) -> PairBindings {
+        let ranges: Vec<(u32, u32)> = match indices {
+            Subset::Len(n) => {
+                assert!(
+                    self.chunks.len() <= 1,
+                    "a chunked list needs the subset's indices"
+                );
+                vec![(0, n)]
+            }
+            Subset::Indices(idx) => self
+                .chunks
+                .iter()
+                .map(|c| {
+                    let a = idx.partition_point(|&i| i < c.first);
+                    let b = idx.partition_point(|&i| i < c.first + c.count);
+                    (a as u32, (b - a) as u32)
+                })
+                .collect(),
+        };
+        let mut uniforms = Vec::new();
+        let mut per_chunk = Vec::new();
+        for (c, &(first, count)) in self.chunks.iter().zip(&ranges) {
+            let u = chunk(gpu, first, count, c.base, c.entries).uniform;
+            let mut res: Vec<(&str, Res)> = shared.to_vec();
+            res.push(("chunk", (&u).into()));
+            let len = c.entries.max(1);
+            res.push(("nbr_list", Res::Range(&self.list, c.base * 4, len * 4)));
+            per_chunk.push((kernel.bind(gpu, &res), count));
+            uniforms.push(u);
+        }
+        PairBindings {
+            generation: self.generation,
+            per_chunk,
+            _uniforms: uniforms,
         }
     }
 

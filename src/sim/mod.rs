@@ -57,7 +57,8 @@ pub struct Simulation {
     pub iterations_total: u64,
     pub iterations_max: u32,
     pub last_step: StepStats,
-    /// length of the last step (s): the heat step, or the flow step when the melt flows
+    /// length of the last step (s): the heat step, or the flow step the criteria allowed last
+    /// when the melt flows
     pub last_dt: f64,
     /// heat steps taken (equal to `steps` without flow)
     pub heat_steps: u64,
@@ -225,7 +226,7 @@ impl Simulation {
                 since_heat += (st.flow_steps as u64 - self.flow_steps) as u32;
                 self.flow_steps = st.flow_steps as u64;
                 self.steps = self.flow_steps;
-                self.last_dt = st.dt_flow as f64;
+                self.last_dt = st.dt_allowed as f64;
                 self.time = if end == BatchEnd::Target {
                     target
                 } else {
@@ -247,7 +248,7 @@ impl Simulation {
                 self.last_heat = self.time;
                 // Melting and freezing change which solids border the liquid.
                 let flow = self.flow.as_mut().unwrap();
-                flow.mark_near(gpu, &self.state, &self.nb, &self.heat);
+                flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
             }
             self.sample_probes(gpu);
             each(self);

@@ -1,6 +1,6 @@
 //! `ebweld run`: the time loop with outputs, a progress bar and the final report.
 
-use super::summary::{EnergySummary, HeatSummary, Summary};
+use super::summary::{EnergySummary, FlowSummary, HeatSummary, Summary};
 use super::Simulation;
 use crate::case::Case;
 use crate::error::{Error, Result};
@@ -145,6 +145,16 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
             iterations_max: sim.iterations_max,
             dt,
         },
+        flow: sim.flow.as_ref().map(|_| FlowSummary {
+            sound_speed: crate::estimate::sound_speed(&sim.case),
+            dt: sim.last_dt,
+            dt_at_rest: crate::estimate::flow_dt(&sim.case),
+            dt_mean: sim.time / sim.flow_steps.max(1) as f64,
+            steps: sim.flow_steps,
+            neighbour_rebuilds: sim.rebuilds,
+            density: format!("{:?}", sim.case.spec.flow.density).to_lowercase(),
+            heat_steps: sim.heat_steps,
+        }),
         probes: sim.probes.series.clone(),
         kernel_seconds: None,
     };
@@ -174,6 +184,13 @@ pub fn report(s: &Summary, out: &Path) -> String {
         "heat solver ({}): {} iterations in all, at most {} in a step\n",
         s.heat.solver, s.heat.iterations_total, s.heat.iterations_max
     );
+    if let Some(f) = &s.flow {
+        r += &format!(
+            "melt flow: sound speed {:.3} m/s, flow step {:.3e} s (at rest {:.3e} s, mean {:.3e} s), \
+             {} flow steps, {} heat steps, {} list rebuilds, density by {}\n",
+            f.sound_speed, f.dt, f.dt_at_rest, f.dt_mean, f.steps, f.heat_steps, f.neighbour_rebuilds, f.density
+        );
+    }
     r += &format!("outputs in {}\n", out.display());
     r
 }

@@ -42,6 +42,28 @@ pub struct HeatSummary {
 }
 
 #[derive(Debug, Clone, Serialize)]
+pub struct FlowSummary {
+    /// artificial sound speed c0 (m/s)
+    #[serde(rename = "sound_speed_m_s")]
+    pub sound_speed: f64,
+    /// the last flow step (s)
+    #[serde(rename = "dt_s")]
+    pub dt: f64,
+    /// the flow step at rest, K h / c0 (s)
+    #[serde(rename = "dt_at_rest_s")]
+    pub dt_at_rest: f64,
+    /// mean flow step over the run (s)
+    #[serde(rename = "dt_mean_s")]
+    pub dt_mean: f64,
+    pub steps: u64,
+    pub neighbour_rebuilds: u64,
+    /// "continuity" or "summation"
+    pub density: String,
+    /// heat steps taken (each covering several flow steps)
+    pub heat_steps: u64,
+}
+
+#[derive(Debug, Clone, Serialize)]
 pub struct Summary {
     pub case: String,
     pub title: Option<String>,
@@ -58,6 +80,9 @@ pub struct Summary {
     pub fused_particles: u64,
     pub energy: EnergySummary,
     pub heat: HeatSummary,
+    /// present when the melt flows
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub flow: Option<FlowSummary>,
     pub probes: Vec<ProbeSeries>,
     /// GPU time per kernel (s), where the adapter has timestamp queries
     #[serde(skip_serializing_if = "Option::is_none")]

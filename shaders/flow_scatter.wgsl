@@ -1,0 +1,26 @@
+// Index lists for the flow, step 2 (after the scans of the marks): the sorted indices of the
+// moving particles and of the solids next to them.
+#import index
+#import params
+
+@group(0) @binding(14) var<storage, read> mark_mobile: array<u32>;
+@group(0) @binding(15) var<storage, read> mark_wall: array<u32>;
+@group(0) @binding(16) var<storage, read_write> mobile_idx: array<u32>;
+@group(0) @binding(17) var<storage, read_write> wall_idx: array<u32>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = thread_index(gid, nwg);
+    if (i >= params.counts.x) {
+        return;
+    }
+    // The marks were scanned in place: a particle is marked where its offset steps up.
+    let m = mark_mobile[i];
+    if (mark_mobile[i + 1u] > m) {
+        mobile_idx[m] = i;
+    }
+    let w = mark_wall[i];
+    if (mark_wall[i + 1u] > w) {
+        wall_idx[w] = i;
+    }
+}
