@@ -352,3 +352,60 @@ pub fn accuracy_plot(rows: &[AccuracyRow], path: &std::path::Path) -> crate::Res
     }
     .save(path)
 }
+
+/// The full predictor-corrector flow step on the 3D dam break at spacing dx, timed over
+/// `steps` steps after a warm-up; with the kernel table where the adapter has timestamps.
+pub fn flow_step(
+    gpu: &Gpu,
+    dx: f64,
+    steps: u64,
+    report: &mut Report,
+    progress: &dyn Fn(&str),
+) -> crate::Result<String> {
+    let c = crate::case::from_str(
+        &crate::validation::dambreak3d::case_text(dx, 10.0),
+        "dam break 3D",
+    )?;
+    let mut sim = crate::sim::Simulation::new(gpu, c)?;
+    let n = sim.particles() as u64;
+    progress(&format!(
+        "flow step, 3D dam break, dx = {dx} m, {n} particles"
+    ));
+    sim.flow_steps_exactly(gpu, 3, None)?;
+    let timer = crate::gpu::Timer::new(gpu, true);
+    let (t0, s0) = (sim.time, sim.flow_steps);
+    let start = Instant::now();
+    sim.flow_steps_exactly(gpu, steps, Some(&timer))?;
+    let wall = start.elapsed().as_secs_f64();
+    let done = sim.flow_steps - s0;
+    let mobile = sim.flow.as_ref().map_or(0, |f| f.mobile) as u64;
+    // Pairs the two force passes visit: the moving particles' list entries.
+    let per_particle = sim.nb.list.entries as f64 / n as f64;
+    let pairs = (2.0 * mobile as f64 * per_particle) as u64 * done;
+    report.push(
+        &format!("flow step (dam break, dx {dx})"),
+        n,
+        pairs / done.max(1),
+        wall / done as f64,
+    );
+    if let Some(r) = report.rows.last_mut() {
+        r.note = Some(format!(
+            "{:.3e} particle-steps/s, {:.3e} simulated s per wall s, {:.3e} interactions/s, \
+             {} moving particles, {} rebuilds in {} steps",
+            n as f64 * done as f64 / wall,
+            (sim.time - t0) / wall,
+            pairs as f64 / wall,
+            mobile,
+            sim.rebuilds,
+            done
+        ));
+    }
+    Ok(if timer.enabled() {
+        format!(
+            "time per kernel, dam break dx = {dx} m, {done} steps:\n{}",
+            timer.profile().table()
+        )
+    } else {
+        "no timestamp queries on this adapter\n".into()
+    })
+}

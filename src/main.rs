@@ -50,6 +50,9 @@ enum Command {
         /// Directory for the benchmark's plots
         #[arg(long, default_value = "bench")]
         out: String,
+        /// Run only these parts: neighbours, heat, accuracy, flow (default: all)
+        #[arg(long, value_delimiter = ',')]
+        only: Option<Vec<String>>,
     },
 }
 
@@ -69,7 +72,12 @@ fn run(cli: Cli) -> Result<(), Error> {
         Command::Info { json } => info(json),
         Command::Check { case } => check(&case),
         Command::Run { case, out, quiet } => run_case(cli.adapter.as_deref(), case, out, quiet),
-        Command::Bench { json, sizes, out } => bench(cli.adapter.as_deref(), json, sizes, &out),
+        Command::Bench {
+            json,
+            sizes,
+            out,
+            only,
+        } => bench(cli.adapter.as_deref(), json, sizes, &out, only),
     }
 }
 
@@ -255,7 +263,18 @@ fn bench(
     json: Option<String>,
     sizes: Option<Vec<u64>>,
     out: &str,
+    only: Option<Vec<String>>,
 ) -> Result<(), Error> {
+    let parts = ["neighbours", "heat", "accuracy", "flow"];
+    if let Some(o) = &only {
+        if let Some(bad) = o.iter().find(|p| !parts.contains(&p.as_str())) {
+            return Err(Error::invalid(
+                "--only",
+                format!("unknown part {bad:?}; parts are {}", parts.join(", ")),
+            ));
+        }
+    }
+    let wants = |p: &str| only.as_ref().is_none_or(|o| o.iter().any(|x| x == p));
     let gpu = Gpu::open(adapter)?;
     let sizes = sizes.unwrap_or_else(|| {
         let mut s = vec![100_000, 1_000_000];
@@ -270,25 +289,50 @@ fn bench(
         heat_accuracy: Vec::new(),
     };
     let progress = |s: &str| eprintln!("bench: {s}");
-    ebweld::bench::neighbours(&gpu, &sizes, &mut report, &progress);
-    ebweld::bench::heat_iterations(&gpu, &sizes, &mut report, &progress)?;
     let software = gpu.info.device_type == wgpu::DeviceType::Cpu;
-    let resolutions: &[u32] = if software {
-        &[5, 10, 20]
-    } else {
-        &[5, 10, 20, 40]
-    };
-    report.heat_accuracy =
-        ebweld::bench::heat_accuracy(&gpu, resolutions, &[0.5, 2.0, 8.0], &progress)?;
-    print!("{}", report.table());
-    print!("{}", ebweld::bench::accuracy_table(&report.heat_accuracy));
-    std::fs::create_dir_all(out).map_err(|e| Error::Io {
-        path: out.to_owned(),
-        source: e,
-    })?;
-    let plot = std::path::Path::new(out).join("heat_speed_error.png");
-    ebweld::bench::accuracy_plot(&report.heat_accuracy, &plot)?;
-    println!("plot: {}", plot.display());
+    if wants("neighbours") {
+        ebweld::bench::neighbours(&gpu, &sizes, &mut report, &progress);
+        // The neighbour table first: it is the quick part.
+        print!("{}", report.table());
+    }
+    let first = report.rows.len();
+    if wants("heat") {
+        ebweld::bench::heat_iterations(&gpu, &sizes, &mut report, &progress)?;
+    }
+    let mut kernel_tables = String::new();
+    if wants("flow") {
+        // The 3D dam break at PySPH's spacing, and at about a million particles.
+        let steps = if software { 10 } else { 100 };
+        kernel_tables += &ebweld::bench::flow_step(&gpu, 0.02, steps, &mut report, &progress)?;
+        let big = if software { 3 } else { 50 };
+        kernel_tables += &ebweld::bench::flow_step(&gpu, 0.0103, big, &mut report, &progress)?;
+    }
+    if report.rows.len() > first {
+        let rest = ebweld::bench::Report {
+            adapter: report.adapter.clone(),
+            rows: report.rows[first..].to_vec(),
+            heat_accuracy: Vec::new(),
+        };
+        print!("{}", rest.table());
+    }
+    print!("{kernel_tables}");
+    if wants("accuracy") {
+        let resolutions: &[u32] = if software {
+            &[5, 10, 20]
+        } else {
+            &[5, 10, 20, 40]
+        };
+        report.heat_accuracy =
+            ebweld::bench::heat_accuracy(&gpu, resolutions, &[0.5, 2.0, 8.0], &progress)?;
+        print!("{}", ebweld::bench::accuracy_table(&report.heat_accuracy));
+        std::fs::create_dir_all(out).map_err(|e| Error::Io {
+            path: out.to_owned(),
+            source: e,
+        })?;
+        let plot = std::path::Path::new(out).join("heat_speed_error.png");
+        ebweld::bench::accuracy_plot(&report.heat_accuracy, &plot)?;
+        println!("plot: {}", plot.display());
+    }
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&report).unwrap();
         std::fs::write(&path, text).map_err(|e| Error::Io { path, source: e })?;

@@ -256,6 +256,35 @@ impl Simulation {
         Ok(())
     }
 
+    /// Benchmark: exactly `steps` more flow steps (rebuilds included), no heat, no target.
+    pub fn flow_steps_exactly(
+        &mut self,
+        gpu: &Gpu,
+        steps: u64,
+        timer: Option<&Timer>,
+    ) -> Result<()> {
+        let goal = self.flow_steps + steps;
+        while self.flow_steps < goal {
+            let flow = self
+                .flow
+                .as_mut()
+                .ok_or_else(|| Error::Other("no flow".into()))?;
+            let left = (goal - self.flow_steps) as u32;
+            let (end, st) = flow
+                .run(gpu, &self.state, &self.nb, &self.heat, 1e9, left, timer)
+                .map_err(|f| self.fault(gpu, f))?;
+            self.flow_steps = st.flow_steps as u64;
+            self.time = st.time as f64;
+            if end == BatchEnd::Rebuild {
+                self.nb.rebuild(gpu, timer);
+                self.rebuilds += 1;
+                let flow = self.flow.as_mut().unwrap();
+                flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
+            }
+        }
+        Ok(())
+    }
+
     /// The error for a flow fault, with the particle's position.
     fn fault(&self, gpu: &Gpu, f: FlowFault) -> Error {
         let snap = self.snapshot(gpu);
