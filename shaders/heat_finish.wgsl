@@ -1,4 +1,4 @@
-// End of a heat step: temperatures from the final enthalpies, peak temperature, the fusion-zone
+// End of a heat step: temperatures from the final enthalpies, peak enthalpy, the fusion-zone
 // flag, and evaporation. With vapour = "remove" a particle past the end of boiling leaves;
 // partials book its energy above the initial state (x) and its mass (y). w: hottest particle
 // that remains.
@@ -65,7 +65,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                 info[i] = inf;
                 // Evaporated particles leave; the peak is that of what remains.
                 if (!has(inf, REMOVED)) {
-                    peak[i] = max(peak[i], t);
+                    peak[i] = max(peak[i], h);
                     c.w = t;
                 }
             }

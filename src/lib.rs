@@ -14,5 +14,6 @@ pub mod particles;
 pub mod sim;
 pub mod sph;
 pub mod validation;
+pub mod weld;
 
 pub use error::{Error, Result};

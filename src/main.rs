@@ -38,6 +38,9 @@ enum Command {
         /// No progress bar
         #[arg(long)]
         quiet: bool,
+        /// Time every GPU kernel and print where the time went
+        #[arg(long)]
+        profile: bool,
     },
     /// Benchmark the GPU kernels on this adapter
     Bench {
@@ -71,7 +74,12 @@ fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
         Command::Info { json } => info(json),
         Command::Check { case } => check(&case),
-        Command::Run { case, out, quiet } => run_case(cli.adapter.as_deref(), case, out, quiet),
+        Command::Run {
+            case,
+            out,
+            quiet,
+            profile,
+        } => run_case(cli.adapter.as_deref(), case, out, quiet, profile),
         Command::Bench {
             json,
             sizes,
@@ -229,6 +237,7 @@ fn run_case(
     path: Option<String>,
     out: String,
     quiet: bool,
+    profile: bool,
 ) -> Result<(), Error> {
     let c = match &path {
         Some(p) => case::load(p)?,
@@ -249,6 +258,7 @@ fn run_case(
     let opts = ebweld::sim::run::RunOptions {
         out: out.clone().into(),
         quiet,
+        profile,
     };
     let summary = ebweld::sim::run::run(&gpu, c, &opts)?;
     print!(

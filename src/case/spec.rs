@@ -27,6 +27,20 @@ pub struct CaseFile {
     pub output: Output,
     #[serde(default, rename = "probe")]
     pub probes: Vec<Probe>,
+    #[serde(default)]
+    pub weld: WeldAnalysis,
+}
+
+/// How the weld answers are measured.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WeldAnalysis {
+    /// plate thickness for the 3/4 criterion (m); default: the body under the beam's start
+    #[serde(default)]
+    pub thickness: Option<f64>,
+    /// x of the cross-section for the fused area (m); default: the middle of the beam's path
+    #[serde(default)]
+    pub section_x: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]

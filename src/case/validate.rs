@@ -380,6 +380,9 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     c.non_negative("physics.ambient_pressure", spec.physics.ambient_pressure);
 
+    if let Some(t) = spec.weld.thickness {
+        c.positive("weld.thickness", t);
+    }
     if let Some(i) = spec.output.interval {
         c.positive("output.interval", i);
     }

@@ -38,6 +38,7 @@ pub const SOURCES: &[(&str, &str)] = sources![
     "neighbours",
     "density_list",
     "probes",
+    "slice",
     "heat_moments",
     "heat_geometry",
     "heat_state",

@@ -18,7 +18,7 @@ pub struct ParticleState {
     pub info: wgpu::Buffer,
     /// x: T (K), y: dH/dT (J/(kg K)), z: conductivity (W/(m K)), w: liquid fraction
     pub thermal: wgpu::Buffer,
-    /// highest temperature reached (K)
+    /// highest specific enthalpy reached (J/kg): peak temperature and peak liquid fraction
     pub peak: wgpu::Buffer,
     /// fixed particles: energy given to free neighbours so far (J, Kahan pair)
     pub exchange: wgpu::Buffer,
@@ -72,7 +72,7 @@ impl ParticleState {
             enthalpy0: buffer::storage_init(gpu, "enthalpy0", &h0),
             info: buffer::storage_init(gpu, "info", &set.info),
             thermal: buffer::storage_init(gpu, "thermal", &thermal),
-            peak: buffer::storage_init(gpu, "peak", &set.temperature),
+            peak: buffer::storage_init(gpu, "peak", &h0),
             exchange: buffer::storage_zeroed(gpu, "exchange", n as u64 * 8),
             id: buffer::storage_init(gpu, "id", &ids),
             rho_ref: buffer::storage_init(gpu, "rho_ref", &rho_ref),

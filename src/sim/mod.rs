@@ -1,5 +1,6 @@
 //! A simulation: the case's particles on the GPU, the solvers it needs, and its time loop.
 
+pub mod outputs;
 pub mod probes;
 pub mod run;
 pub mod snapshot;
@@ -49,6 +50,7 @@ pub struct Simulation {
     pub heat: HeatSolver,
     pub flow: Option<FlowSolver>,
     pub probes: Probes,
+    sampler: crate::output::slices::Sampler,
     audit: Rc<Kernel>,
     audit_b: crate::gpu::Bindings,
     /// simulated time (s), as the CPU schedules it
@@ -103,6 +105,7 @@ impl Simulation {
         probes.bind(gpu, &pool);
         let audit = gpu.kernel("audit", &[]);
         let audit_b = audit.bind(gpu, &pool);
+        let sampler = crate::output::slices::Sampler::new(gpu, case.domain_min);
         let mut sim = Simulation {
             case,
             state,
@@ -110,6 +113,7 @@ impl Simulation {
             heat,
             flow,
             probes,
+            sampler,
             audit,
             audit_b,
             time: 0.0,
@@ -372,6 +376,37 @@ impl Simulation {
             }
         }
         out
+    }
+
+    /// Samples temperature, occupancy, liquid and fused fractions on a plane (w x h pixels).
+    pub fn sample_plane(
+        &mut self,
+        gpu: &Gpu,
+        plane: &crate::output::slices::Plane,
+        w: u32,
+        h: u32,
+    ) -> Vec<[f32; 4]> {
+        let pool = pool(&self.state, &self.nb, &self.heat);
+        self.sampler.sample(gpu, &pool, plane, w, h)
+    }
+
+    /// Where the beam's axis is now (m), and where it started.
+    pub fn beam_track(&self) -> Option<crate::weld::BeamTrack> {
+        let b = self.case.beam()?;
+        let mut t = self.time;
+        if let Some(ts) = b.stop_time {
+            t = t.min(ts);
+        }
+        let mut x = b.start[0] + b.speed * t;
+        if let Some(xs) = b.stop_x {
+            x = x.min(xs);
+        }
+        Some(crate::weld::BeamTrack {
+            start_x: b.start[0],
+            now_x: x,
+            y: b.start[1],
+            spot_radius: b.spot_radius,
+        })
     }
 
     pub fn snapshot(&self, gpu: &Gpu) -> Snapshot {

@@ -1,10 +1,12 @@
 //! `ebweld run`: the time loop with outputs, a progress bar and the final report.
 
+use super::outputs::{self, SeriesRow, SERIES_HEADER};
 use super::summary::{EnergySummary, FlowSummary, HeatSummary, Summary};
 use super::Simulation;
 use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::gpu::{Gpu, Timer};
+use crate::output::plot::{Plot, Series, PALETTE};
 use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -13,43 +15,14 @@ pub struct RunOptions {
     pub out: PathBuf,
     /// no progress bar
     pub quiet: bool,
+    /// time every kernel (timestamp queries) and report where the GPU time went
+    pub profile: bool,
 }
 
 fn io_err(path: &Path, e: std::io::Error) -> Error {
     Error::Io {
         path: path.display().to_string(),
         source: e,
-    }
-}
-
-/// One row of series.csv.
-struct SeriesRow {
-    time: f64,
-    beam_x: f64,
-    peak_now: f64,
-    liquid: u64,
-    absorbed: f64,
-    stored: f64,
-    dt: f64,
-    iterations: u32,
-}
-
-const SERIES_HEADER: &str =
-    "time_s,beam_x_m,max_temperature_K,liquid_particles,absorbed_J,stored_J,dt_s,heat_iterations";
-
-impl SeriesRow {
-    fn csv(&self) -> String {
-        format!(
-            "{:.9e},{:.9e},{:.6e},{},{:.9e},{:.9e},{:.6e},{}",
-            self.time,
-            self.beam_x,
-            self.peak_now,
-            self.liquid,
-            self.absorbed,
-            self.stored,
-            self.dt,
-            self.iterations
-        )
     }
 }
 
@@ -70,54 +43,148 @@ fn progress_bar(quiet: bool, end: f64) -> indicatif::ProgressBar {
     pb
 }
 
-/// Runs a case to its end time, writing outputs under `opts.out`.
-pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
-    std::fs::create_dir_all(&opts.out).map_err(|e| io_err(&opts.out, e))?;
-    let end = case.spec.numerics.end_time;
-    let interval = case.output_interval();
-    let timer = Timer::new(gpu, false);
-    let start = Instant::now();
-    let mut sim = Simulation::new(gpu, case)?;
-    let series_path = opts.out.join("series.csv");
-    let mut series = std::fs::File::create(&series_path).map_err(|e| io_err(&series_path, e))?;
-    writeln!(series, "{SERIES_HEADER}").map_err(|e| io_err(&series_path, e))?;
-    let pb = progress_bar(opts.quiet, end);
-    let dt = sim.heat_dt();
-    let mut next = interval.min(end);
-    let write_row = |sim: &Simulation, series: &mut std::fs::File| -> Result<()> {
+/// Everything a run produces at one output time.
+struct Output {
+    series: std::fs::File,
+    series_path: PathBuf,
+    frame: usize,
+    vtk_frames: Vec<(f64, PathBuf)>,
+    /// melt depth at the last output (m), for the progress line
+    depth: f64,
+    rows: Vec<SeriesRow>,
+}
+
+impl Output {
+    fn write(&mut self, gpu: &Gpu, sim: &mut Simulation, out: &Path) -> Result<()> {
         let a = sim.audit(gpu);
-        let s = sim.read_sim(gpu);
+        let snap = sim.snapshot(gpu);
+        let pool = outputs::melt_pool(sim, &snap);
         let row = SeriesRow {
             time: sim.time,
-            beam_x: s.beam_x as f64 + sim.case.domain_min[0],
-            peak_now: a.max_temperature_now,
-            liquid: a.liquid_particles,
+            beam_x: sim.beam_track().map_or(0.0, |b| b.now_x),
+            max_temperature: a.max_temperature_now,
+            pool,
             absorbed: a.energy.absorbed_j,
             stored: a.energy.enthalpy_change_j,
             dt: sim.last_dt,
             iterations: sim.last_step.iterations,
         };
-        writeln!(series, "{}", row.csv()).map_err(|e| io_err(&series_path, e))
+        writeln!(self.series, "{}", row.csv()).map_err(|e| io_err(&self.series_path, e))?;
+        self.depth = pool.depth;
+        self.rows.push(row);
+        let (slices, vtk) = (sim.case.spec.output.slices, sim.case.spec.output.vtk);
+        if slices {
+            outputs::pictures(
+                gpu,
+                sim,
+                &out.join("slices"),
+                &format!("_{:04}", self.frame),
+            )?;
+        }
+        if vtk {
+            let p = outputs::vtk_frame(sim, &snap, &out.join("vtk"), self.frame)?;
+            self.vtk_frames.push((sim.time, p));
+        }
+        self.frame += 1;
+        Ok(())
+    }
+
+    /// Melt-pool depth and peak temperature over time.
+    fn plot(&self, path: &Path) -> Result<()> {
+        let depth = self
+            .rows
+            .iter()
+            .map(|r| (r.time, r.pool.depth * 1e3))
+            .collect();
+        let peak = self
+            .rows
+            .iter()
+            .map(|r| (r.time, r.max_temperature / 1000.0))
+            .collect();
+        Plot {
+            title: "melt pool depth and peak temperature".into(),
+            x_label: "time (s)".into(),
+            y_label: "depth (mm), temperature (1000 K)".into(),
+            log_x: false,
+            log_y: false,
+            series: vec![
+                Series {
+                    label: "melt depth (mm)".into(),
+                    points: depth,
+                    color: PALETTE[0],
+                    markers: true,
+                },
+                Series {
+                    label: "max temperature (1000 K)".into(),
+                    points: peak,
+                    color: PALETTE[1],
+                    markers: true,
+                },
+            ],
+            width: 800,
+            height: 500,
+        }
+        .save(path)
+    }
+}
+
+/// Runs a case to its end time, writing outputs under `opts.out`.
+pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
+    std::fs::create_dir_all(&opts.out).map_err(|e| io_err(&opts.out, e))?;
+    let end = case.spec.numerics.end_time;
+    let interval = case.output_interval();
+    let timer = Timer::new(gpu, opts.profile);
+    let start = Instant::now();
+    let mut sim = Simulation::new(gpu, case)?;
+    let series_path = opts.out.join("series.csv");
+    let mut series = std::fs::File::create(&series_path).map_err(|e| io_err(&series_path, e))?;
+    writeln!(series, "{SERIES_HEADER}").map_err(|e| io_err(&series_path, e))?;
+    let mut out = Output {
+        series,
+        series_path,
+        frame: 0,
+        vtk_frames: Vec::new(),
+        depth: 0.0,
+        rows: Vec::new(),
     };
-    write_row(&sim, &mut series)?;
+    let pb = progress_bar(opts.quiet, end);
+    let dt = sim.heat_dt();
+    let mut next = interval.min(end);
+    out.write(gpu, &mut sim, &opts.out)?;
+    let timer_ref = opts.profile.then_some(&timer);
     loop {
-        sim.advance_to(gpu, next, Some(&timer), &mut |s: &Simulation| {
+        let depth = out.depth;
+        sim.advance_to(gpu, next, timer_ref, &mut |s: &Simulation| {
             pb.set_position((1000.0 * s.time / end) as u64);
             pb.set_message(format!(
-                "t = {:.4} / {end:.4} s, step {}, dt {:.2e} s, {} iterations",
-                s.time, s.steps, s.last_dt, s.last_step.iterations
+                "t = {:.4} / {end:.4} s, step {}, dt {:.2e} s, melt depth {:.2} mm",
+                s.time,
+                s.steps,
+                s.last_dt,
+                depth * 1e3
             ));
         })?;
-        write_row(&sim, &mut series)?;
+        out.write(gpu, &mut sim, &opts.out)?;
         if next >= end * (1.0 - 1e-12) {
             break;
         }
         next = (next + interval).min(end);
     }
     pb.finish_and_clear();
+    if sim.case.spec.output.slices {
+        outputs::pictures(gpu, &mut sim, &opts.out, "")?;
+    }
+    if !out.vtk_frames.is_empty() {
+        outputs::vtk_collection(&opts.out.join("vtk"), &out.vtk_frames)?;
+    }
+    out.plot(&opts.out.join("series.png"))?;
     let wall = start.elapsed().as_secs_f64();
     let a = sim.audit(gpu);
     let e = a.energy;
+    let snap = sim.snapshot(gpu);
+    let weld = sim
+        .beam_track()
+        .map(|b| crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j));
     let summary = Summary {
         case: sim.case.file.clone(),
         title: sim.case.spec.title.clone(),
@@ -129,6 +196,7 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
         particle_steps_per_second: sim.particles() as f64 * sim.steps as f64 / wall,
         peak_temperature: a.peak_temperature,
         fused_particles: a.fused_particles,
+        weld,
         energy: EnergySummary {
             absorbed: e.absorbed_j,
             transmitted: e.transmitted_j,
@@ -156,11 +224,21 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
             heat_steps: sim.heat_steps,
         }),
         probes: sim.probes.series.clone(),
-        kernel_seconds: None,
+        kernel_seconds: opts.profile.then(|| {
+            timer
+                .profile()
+                .kernels
+                .iter()
+                .map(|(k, v)| (k.clone(), v.1))
+                .collect()
+        }),
     };
     let path = opts.out.join("summary.json");
     let text = serde_json::to_string_pretty(&summary).unwrap();
     std::fs::write(&path, text).map_err(|e| io_err(&path, e))?;
+    if opts.profile && timer.enabled() {
+        eprint!("time per kernel:\n{}", timer.profile().table());
+    }
     Ok(summary)
 }
 
@@ -170,6 +248,30 @@ pub fn report(s: &Summary, out: &Path) -> String {
     let mut r = String::new();
     r += &format!("case: {}\n", s.case);
     r += &format!("adapter: {}\n", s.adapter);
+    if let Some(w) = &s.weld {
+        r += &format!(
+            "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
+            w.penetration_depth_m * 1e3,
+            w.thickness_m * 1e3,
+            if w.achieved { "achieved: >= 3/4 of the thickness" } else { "not achieved: < 3/4 of the thickness" },
+            w.width_m * 1e3,
+            w.fusion_area_m2 * 1e6,
+            w.section_x_m * 1e3
+        );
+        if let Some(g) = w.gap_bridged_fraction {
+            r += &format!(
+                "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",
+                g * 100.0,
+                if w.gap_open_ahead == Some(true) { "open" } else { "not open" }
+            );
+        }
+        r += &format!(
+            "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J\n",
+            w.evaporated_mass_kg,
+            w.evaporated_depth_m * 1e3,
+            w.transmitted_j
+        );
+    }
     r += &format!(
         "particles {}, steps {}, simulated {:.4} s in {:.1} s wall ({:.3e} particle-steps/s)\n",
         s.particles, s.steps, s.sim_time, s.wall_time, s.particle_steps_per_second

@@ -14,7 +14,10 @@ pub struct Snapshot {
     pub density: Vec<f64>,
     pub temperature: Vec<f64>,
     pub liquid_fraction: Vec<f64>,
+    /// highest temperature reached (K)
     pub peak: Vec<f64>,
+    /// highest specific enthalpy reached (J/kg)
+    pub peak_enthalpy: Vec<f64>,
     pub enthalpy: Vec<f64>,
     pub info: Vec<u32>,
     /// pressure (Pa), where the melt flows
@@ -42,6 +45,7 @@ impl Snapshot {
             temperature: vec![0.0; n as usize],
             liquid_fraction: vec![0.0; n as usize],
             peak: vec![0.0; n as usize],
+            peak_enthalpy: vec![0.0; n as usize],
             enthalpy: vec![0.0; n as usize],
             info: vec![0; n as usize],
             pressure: vec![case.spec.physics.ambient_pressure; n as usize],
@@ -56,7 +60,9 @@ impl Snapshot {
             s.density[i] = v[3] as f64;
             s.temperature[i] = th[slot][0] as f64;
             s.liquid_fraction[i] = th[slot][3] as f64;
-            s.peak[i] = peak[slot] as f64;
+            let m = &case.materials[(info[slot] >> flags::MATERIAL_SHIFT & 0xff) as usize];
+            s.peak_enthalpy[i] = peak[slot] as f64;
+            s.peak[i] = m.temperature(peak[slot] as f64);
             s.enthalpy[i] = h[slot][0] as f64;
             s.info[i] = info[slot];
             if let Some(pc) = &pc {
@@ -83,6 +89,9 @@ impl Snapshot {
     }
     pub fn fused(&self, i: usize) -> bool {
         self.has(i, flags::FUSED)
+    }
+    pub fn material(&self, i: usize) -> usize {
+        (self.info[i] >> flags::MATERIAL_SHIFT & 0xff) as usize
     }
     pub fn body(&self, i: usize) -> usize {
         (self.info[i] >> flags::BODY_SHIFT & 0xff) as usize

@@ -78,6 +78,9 @@ pub struct Summary {
     #[serde(rename = "peak_temperature_K")]
     pub peak_temperature: f64,
     pub fused_particles: u64,
+    /// the weld answers, when there is a beam
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub weld: Option<crate::weld::WeldAnswers>,
     pub energy: EnergySummary,
     pub heat: HeatSummary,
     /// present when the melt flows

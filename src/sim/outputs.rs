@@ -1,0 +1,230 @@
+//! What a run writes at every output: a row of series.csv, the PNG slices, VTK particles.
+
+use super::{Simulation, Snapshot};
+use crate::error::{Error, Result};
+use crate::gpu::Gpu;
+use crate::output::slices::{self, Caption, Plane};
+use crate::output::vtk;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+fn io_err(path: &Path, e: std::io::Error) -> Error {
+    Error::Io {
+        path: path.display().to_string(),
+        source: e,
+    }
+}
+
+/// The melt pool now: extents of the particles that are liquid (m).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct MeltPool {
+    pub depth: f64,
+    pub width: f64,
+    pub length: f64,
+    pub particles: u64,
+}
+
+pub fn melt_pool(sim: &Simulation, s: &Snapshot) -> MeltPool {
+    let top = crate::weld::metrics::surface(&sim.case);
+    let dx = sim.case.dx();
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    let mut n = 0;
+    for i in 0..s.len() {
+        if !s.removed(i) && s.mobile(i) && s.liquid_fraction[i] >= 0.5 {
+            n += 1;
+            for a in 0..3 {
+                lo[a] = lo[a].min(s.pos[i][a]);
+                hi[a] = hi[a].max(s.pos[i][a]);
+            }
+        }
+    }
+    if n == 0 {
+        return MeltPool::default();
+    }
+    MeltPool {
+        depth: (top - lo[2] + 0.5 * dx).max(0.0),
+        width: hi[1] - lo[1] + dx,
+        length: hi[0] - lo[0] + dx,
+        particles: n,
+    }
+}
+
+/// One row of series.csv.
+pub struct SeriesRow {
+    pub time: f64,
+    pub beam_x: f64,
+    pub max_temperature: f64,
+    pub pool: MeltPool,
+    pub absorbed: f64,
+    pub stored: f64,
+    pub dt: f64,
+    pub iterations: u32,
+}
+
+pub const SERIES_HEADER: &str = "time_s,beam_x_m,max_temperature_K,melt_depth_m,melt_width_m,\
+melt_length_m,liquid_particles,absorbed_J,stored_J,dt_s,heat_iterations";
+
+impl SeriesRow {
+    pub fn csv(&self) -> String {
+        format!(
+            "{:.9e},{:.9e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.9e},{:.9e},{:.6e},{}",
+            self.time,
+            self.beam_x,
+            self.max_temperature,
+            self.pool.depth,
+            self.pool.width,
+            self.pool.length,
+            self.pool.particles,
+            self.absorbed,
+            self.stored,
+            self.dt,
+            self.iterations
+        )
+    }
+}
+
+/// The three planes of the pictures, around the bodies with a margin of two spacings: the joint
+/// plane through the beam axis (side), the top layer (top), across the beam (cross).
+pub fn planes(sim: &Simulation) -> [(&'static str, Plane); 3] {
+    let c = &sim.case;
+    let dx = c.dx();
+    let m = 2.0 * dx;
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for b in &c.bodies {
+        for a in 0..3 {
+            lo[a] = lo[a].min(b.min[a] - m);
+            hi[a] = hi[a].max(b.max[a] + m);
+        }
+    }
+    for a in 0..3 {
+        lo[a] = lo[a].max(c.domain_min[a]);
+        hi[a] = hi[a].min(c.domain_max[a]);
+    }
+    let top = crate::weld::metrics::surface(c);
+    let (bx, by) = sim
+        .beam_track()
+        .map_or((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), |b| {
+            (b.now_x, b.y)
+        });
+    let bx = bx.clamp(lo[0], hi[0]);
+    let side = Plane {
+        origin: [lo[0], by, lo[2]],
+        u: [hi[0] - lo[0], 0.0, 0.0],
+        v: [0.0, 0.0, hi[2] - lo[2]],
+        u_name: "x",
+        v_name: "z",
+        u0: lo[0],
+        v0: lo[2],
+    };
+    let zt = top - 0.5 * dx;
+    let top_plane = Plane {
+        origin: [lo[0], lo[1], zt],
+        u: [hi[0] - lo[0], 0.0, 0.0],
+        v: [0.0, hi[1] - lo[1], 0.0],
+        u_name: "x",
+        v_name: "y",
+        u0: lo[0],
+        v0: lo[1],
+    };
+    let cross = Plane {
+        origin: [bx, lo[1], lo[2]],
+        u: [0.0, hi[1] - lo[1], 0.0],
+        v: [0.0, 0.0, hi[2] - lo[2]],
+        u_name: "y",
+        v_name: "z",
+        u0: lo[1],
+        v0: lo[2],
+    };
+    [("side", side), ("top", top_plane), ("cross", cross)]
+}
+
+/// Writes side, top, cross and phase pictures into `dir` with file names `<view><suffix>.png`.
+pub fn pictures(gpu: &Gpu, sim: &mut Simulation, dir: &Path, suffix: &str) -> Result<Vec<PathBuf>> {
+    std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    let width = sim.case.spec.output.image_width;
+    let c = &sim.case;
+    let t_min = c
+        .bodies
+        .iter()
+        .map(|b| b.fixed_temperature.unwrap_or(b.initial_temperature))
+        .fold(f64::INFINITY, f64::min);
+    let main = &c.materials[c.bodies[0].material];
+    let (t_melt, t_boil) = (main.melting_temperature, main.boiling_temperature);
+    let beam = sim.beam_track();
+    let time = sim.time;
+    let title = |view: &str| {
+        let b = beam.as_ref().map_or(String::new(), |b| {
+            format!(", beam x = {:.2} mm", b.now_x * 1e3)
+        });
+        format!("{view}, t = {time:.4} s{b}")
+    };
+    let mut out = Vec::new();
+    for (name, plane) in planes(sim) {
+        let (w, h) = slices::grid_for(width, &plane);
+        let px = sim.sample_plane(gpu, &plane, w, h);
+        let beam_uv = beam.as_ref().map(|b| match name {
+            "side" => (
+                b.now_x,
+                crate::weld::metrics::surface(&sim.case),
+                b.spot_radius,
+            ),
+            "top" => (b.now_x, b.y, b.spot_radius),
+            _ => (b.y, crate::weld::metrics::surface(&sim.case), b.spot_radius),
+        });
+        let caption = |view: &str| Caption {
+            title: title(view),
+            t_min,
+            t_max: t_boil,
+            t_melt,
+            t_boil,
+            beam: beam_uv,
+        };
+        let label = match name {
+            "side" => format!("side view, joint plane y = {:.2} mm", plane.origin[1] * 1e3),
+            "top" => "top surface".to_owned(),
+            _ => format!("cross-section x = {:.2} mm", plane.origin[0] * 1e3),
+        };
+        let pic = slices::temperature_picture(width, &plane, &px, &caption(&label), name == "top");
+        let path = dir.join(format!("{name}{suffix}.png"));
+        slices::save(&pic, &path)?;
+        out.push(path);
+        if name == "side" {
+            let pic = slices::phase_picture(width, &plane, &px, &caption("phases, joint plane"));
+            let path = dir.join(format!("phase{suffix}.png"));
+            slices::save(&pic, &path)?;
+            out.push(path);
+        }
+    }
+    Ok(out)
+}
+
+/// Writes the VTK file of frame `frame` into `dir`.
+pub fn vtk_frame(sim: &Simulation, s: &Snapshot, dir: &Path, frame: usize) -> Result<PathBuf> {
+    std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
+    let path = dir.join(format!("particles_{frame:04}.vtu"));
+    let t_boil: Vec<f64> = sim
+        .case
+        .materials
+        .iter()
+        .map(|m| m.boiling_temperature)
+        .collect();
+    vtk::write(&path, s, &t_boil, sim.time)?;
+    Ok(path)
+}
+
+/// A ParaView collection of the VTK frames, with their times.
+pub fn vtk_collection(dir: &Path, frames: &[(f64, PathBuf)]) -> Result<()> {
+    let path = dir.join("particles.pvd");
+    let mut f = std::fs::File::create(&path).map_err(|e| io_err(&path, e))?;
+    let mut text = String::from(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n",
+    );
+    for (t, p) in frames {
+        let name = p.file_name().unwrap().to_string_lossy();
+        text += &format!("<DataSet timestep=\"{t:.9e}\" file=\"{name}\"/>\n");
+    }
+    text += "</Collection>\n</VTKFile>\n";
+    f.write_all(text.as_bytes()).map_err(|e| io_err(&path, e))
+}

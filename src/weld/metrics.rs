@@ -1,0 +1,323 @@
+//! The weld answers from a snapshot of the particles: penetration depth, width, fused area,
+//! whether the joint gap closed, what evaporated. Computed at outputs only.
+//!
+//! Particles stand for cells of the lattice they were filled on. The fusion boundary is placed
+//! between the last fused particle and the next unfused one by linear interpolation of the peak
+//! enthalpy, whose fused threshold is half the latent heat of melting (the liquid fraction at
+//! which a particle counts as molten).
+
+use crate::case::Case;
+use crate::sim::Snapshot;
+use serde::Serialize;
+
+#[derive(Debug, Clone, Serialize, Default)]
+pub struct WeldAnswers {
+    /// deepest point below the top surface that has been liquid (m)
+    pub penetration_depth_m: f64,
+    /// fused width at the top surface (m)
+    pub width_m: f64,
+    /// fused cross-section at the plane x = section_x (m^2)
+    pub fusion_area_m2: f64,
+    /// x of that plane (m)
+    pub section_x_m: f64,
+    /// the seed's criterion: fused depth >= 3/4 of the thickness
+    pub achieved: bool,
+    /// the thickness the criterion uses (m)
+    pub thickness_m: f64,
+    /// part of the gap plane inside the fused zone, behind the beam, filled by metal; absent
+    /// without a gap
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gap_bridged_fraction: Option<f64>,
+    /// no particle in the gap ahead of the beam; absent without a gap
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gap_open_ahead: Option<bool>,
+    pub evaporated_mass_kg: f64,
+    /// evaporated volume (at solid density) over the bead's top area (m)
+    pub evaporated_depth_m: f64,
+    /// beam energy that found no particle in the cone (J)
+    #[serde(rename = "transmitted_J")]
+    pub transmitted_j: f64,
+}
+
+/// Where the beam is and has been.
+pub struct BeamTrack {
+    /// x of the axis at the start and now (m)
+    pub start_x: f64,
+    pub now_x: f64,
+    pub y: f64,
+    pub spot_radius: f64,
+}
+
+/// The joint gap between two bodies: the slot y_lo < y < y_hi over x, z ranges.
+#[derive(Debug, Clone, Copy)]
+pub struct Gap {
+    pub y_lo: f64,
+    pub y_hi: f64,
+    pub x: [f64; 2],
+    pub z: [f64; 2],
+}
+
+/// A gap between two bodies facing each other across y, overlapping in x and z.
+pub fn find_gap(case: &Case) -> Option<Gap> {
+    let b = &case.bodies;
+    for i in 0..b.len() {
+        for j in 0..b.len() {
+            let (l, r) = (&b[i], &b[j]);
+            let g = r.min[1] - l.max[1];
+            let overlap = |a: usize| l.min[a].max(r.min[a]) < l.max[a].min(r.max[a]);
+            if g > 1e-12 && g < 4.0 * case.dx() && overlap(0) && overlap(2) {
+                return Some(Gap {
+                    y_lo: l.max[1],
+                    y_hi: r.min[1],
+                    x: [l.min[0].max(r.min[0]), l.max[0].min(r.max[0])],
+                    z: [l.min[2].max(r.min[2]), l.max[2].min(r.max[2])],
+                });
+            }
+        }
+    }
+    None
+}
+
+/// The surface the beam enters (m).
+pub fn surface(case: &Case) -> f64 {
+    case.beam()
+        .and_then(|b| b.surface_z)
+        .unwrap_or_else(|| case.top())
+}
+
+/// Thickness for the criterion: `weld.thickness`, else the body nearest the beam's start in
+/// the xy plane, from its bottom to the surface.
+pub fn thickness(case: &Case) -> f64 {
+    if let Some(t) = case.spec.weld.thickness {
+        return t;
+    }
+    let top = surface(case);
+    let (x0, y0) = case.beam().map_or((0.0, 0.0), |b| (b.start[0], b.start[1]));
+    let dist = |b: &crate::case::Body| {
+        let dx = (b.min[0] - x0).max(x0 - b.max[0]).max(0.0);
+        let dy = (b.min[1] - y0).max(y0 - b.max[1]).max(0.0);
+        dx * dx + dy * dy
+    };
+    case.bodies
+        .iter()
+        .filter(|b| b.fixed_temperature.is_none() && !b.rigid)
+        .min_by(|a, b| dist(a).total_cmp(&dist(b)))
+        .map_or(0.0, |b| top - b.min[2])
+}
+
+struct Fusion<'a> {
+    s: &'a Snapshot,
+    /// peak enthalpy minus the fused threshold, per particle
+    phi: Vec<f64>,
+}
+
+impl<'a> Fusion<'a> {
+    fn new(s: &'a Snapshot, case: &Case) -> Fusion<'a> {
+        let phi = (0..s.len())
+            .map(|i| {
+                let m = &case.materials[s.material(i)];
+                s.peak_enthalpy[i] - (m.h_melt_start() + 0.5 * m.latent_heat_fusion)
+            })
+            .collect();
+        Fusion { s, phi }
+    }
+
+    fn fused(&self, i: usize) -> bool {
+        self.s.fused(i) && !self.s.removed(i)
+    }
+
+    /// Position along one axis of the boundary between fused particle i and unfused j.
+    fn boundary(&self, i: usize, j: usize, axis: usize) -> f64 {
+        let (a, b) = (self.phi[i].max(0.0), self.phi[j].min(0.0));
+        let t = if a - b > 0.0 { a / (a - b) } else { 0.5 };
+        let (xi, xj) = (self.s.pos[i][axis], self.s.pos[j][axis]);
+        xi + t.clamp(0.0, 1.0) * (xj - xi)
+    }
+
+    /// The unfused particle nearest to i along `axis` in direction `dir`, within `lateral` of i
+    /// on the other axes and `reach` along the axis.
+    fn next_unfused(
+        &self,
+        i: usize,
+        axis: usize,
+        dir: f64,
+        lateral: f64,
+        reach: f64,
+    ) -> Option<usize> {
+        let p = self.s.pos[i];
+        (0..self.s.len())
+            .filter(|&j| !self.fused(j) && !self.s.removed(j))
+            .filter(|&j| {
+                let q = self.s.pos[j];
+                let along = (q[axis] - p[axis]) * dir;
+                along > 0.0
+                    && along < reach
+                    && (0..3).all(|a| a == axis || (q[a] - p[a]).abs() < lateral)
+            })
+            .min_by(|&a, &b| {
+                let d = |j: usize| (self.s.pos[j][axis] - p[axis]).abs();
+                d(a).total_cmp(&d(b))
+            })
+    }
+}
+
+/// Computes the answers at the current state.
+pub fn measure(
+    case: &Case,
+    s: &Snapshot,
+    beam: &BeamTrack,
+    evaporated_kg: f64,
+    transmitted_j: f64,
+) -> WeldAnswers {
+    let f = Fusion::new(s, case);
+    let dx = case.dx();
+    let top = surface(case);
+    let thickness = thickness(case);
+    let fused: Vec<usize> = (0..s.len()).filter(|&i| f.fused(i)).collect();
+    let mut a = WeldAnswers {
+        thickness_m: thickness,
+        evaporated_mass_kg: evaporated_kg,
+        transmitted_j,
+        ..Default::default()
+    };
+    // Depth: the deepest fused particle, refined towards the unfused one below it.
+    if let Some(&deep) = fused
+        .iter()
+        .min_by(|&&a, &&b| s.pos[a][2].total_cmp(&s.pos[b][2]))
+    {
+        let z = match f.next_unfused(deep, 2, -1.0, 0.6 * dx, 1.6 * dx) {
+            Some(j) => f.boundary(deep, j, 2),
+            None => s.pos[deep][2] - 0.5 * dx,
+        };
+        a.penetration_depth_m = (top - z).max(0.0);
+    }
+    // Width: in the top layer, for every lattice column along x, the fused span in y refined at
+    // both edges; the widest.
+    let layer: Vec<usize> = fused
+        .iter()
+        .copied()
+        .filter(|&i| s.pos[i][2] > top - dx)
+        .collect();
+    let mut columns: std::collections::BTreeMap<i64, (usize, usize)> = Default::default();
+    for &i in &layer {
+        let key = (s.pos[i][0] / dx).floor() as i64;
+        let e = columns.entry(key).or_insert((i, i));
+        if s.pos[i][1] < s.pos[e.0][1] {
+            e.0 = i;
+        }
+        if s.pos[i][1] > s.pos[e.1][1] {
+            e.1 = i;
+        }
+    }
+    for (lo, hi) in columns.values() {
+        let edge = |i: usize, dir: f64| match f.next_unfused(i, 1, dir, 0.6 * dx, 1.6 * dx) {
+            Some(j) => f.boundary(i, j, 1),
+            None => s.pos[i][1] + dir * 0.5 * dx,
+        };
+        a.width_m = a.width_m.max(edge(*hi, 1.0) - edge(*lo, -1.0));
+    }
+    // Fused area at the section: fused cells within half a spacing of the plane.
+    let section = case
+        .spec
+        .weld
+        .section_x
+        .unwrap_or(0.5 * (beam.start_x + beam.now_x));
+    a.section_x_m = section;
+    let cell = |i: usize| {
+        let b = &case.bodies[s.body(i)];
+        (b.spacing[0], b.spacing[1] * b.spacing[2])
+    };
+    a.fusion_area_m2 = fused
+        .iter()
+        .filter(|&&i| (s.pos[i][0] - section).abs() < 0.5 * cell(i).0)
+        .map(|&i| cell(i).1)
+        .sum();
+    a.achieved = thickness > 0.0 && a.penetration_depth_m >= 0.75 * thickness;
+    // Evaporated depth: the evaporated volume over the bead's top area so far.
+    let rho = case
+        .bodies
+        .first()
+        .map_or(1.0, |b| case.materials[b.material].solid_density);
+    let travel = (beam.now_x - beam.start_x).abs() + 2.0 * beam.spot_radius;
+    let area = a.width_m.max(2.0 * beam.spot_radius) * travel;
+    a.evaporated_depth_m = evaporated_kg / rho / area;
+    if let Some(g) = find_gap(case) {
+        let (bridged, open) = gap_state(case, s, &f, &g, beam, a.penetration_depth_m);
+        a.gap_bridged_fraction = Some(bridged);
+        a.gap_open_ahead = Some(open);
+    }
+    a
+}
+
+/// Bridged fraction of the gap plane behind the beam, and whether it is empty ahead of it.
+/// The plane is cut into cells of one spacing in x and z; a cell is inside the fused zone when
+/// the particles facing it from both sides of the gap have fused, and filled when a particle
+/// sits in the slot there.
+fn gap_state(
+    case: &Case,
+    s: &Snapshot,
+    f: &Fusion,
+    g: &Gap,
+    beam: &BeamTrack,
+    depth: f64,
+) -> (f64, bool) {
+    let dx = case.dx();
+    let top = surface(case);
+    let nx = ((g.x[1] - g.x[0]) / dx).ceil() as usize;
+    let nz = (depth / dx).ceil().max(1.0) as usize;
+    let cell_of = |p: [f64; 3]| {
+        let ix = ((p[0] - g.x[0]) / dx).floor();
+        let iz = ((top - p[2]) / dx).floor();
+        (ix >= 0.0 && iz >= 0.0 && (ix as usize) < nx && (iz as usize) < nz)
+            .then(|| ix as usize * nz + iz as usize)
+    };
+    let mut fused_lo = vec![false; nx * nz];
+    let mut fused_hi = vec![false; nx * nz];
+    let mut filled = vec![false; nx * nz];
+    let mut open_ahead = true;
+    let ahead = beam.now_x + beam.spot_radius;
+    for i in 0..s.len() {
+        if s.removed(i) {
+            continue;
+        }
+        let p = s.pos[i];
+        let in_slot = p[1] > g.y_lo && p[1] < g.y_hi;
+        if in_slot && p[0] > ahead && p[2] < top {
+            open_ahead = false;
+        }
+        let Some(c) = cell_of(p) else { continue };
+        if in_slot {
+            filled[c] = true;
+        } else if f.fused(i) && (g.y_lo - p[1]).abs() < 1.5 * dx {
+            fused_lo[c] = true;
+        } else if f.fused(i) && (p[1] - g.y_hi).abs() < 1.5 * dx {
+            fused_hi[c] = true;
+        }
+    }
+    // Behind the beam: from the start (plus a spot) to a spot behind the axis now.
+    let (x_from, x_to) = (
+        beam.start_x + beam.spot_radius,
+        beam.now_x - 2.0 * beam.spot_radius,
+    );
+    let mut zone = 0usize;
+    let mut bridged = 0usize;
+    for ix in 0..nx {
+        let xc = g.x[0] + (ix as f64 + 0.5) * dx;
+        if xc < x_from || xc > x_to {
+            continue;
+        }
+        for iz in 0..nz {
+            let c = ix * nz + iz;
+            if fused_lo[c] && fused_hi[c] {
+                zone += 1;
+                bridged += filled[c] as usize;
+            }
+        }
+    }
+    let fraction = if zone > 0 {
+        bridged as f64 / zone as f64
+    } else {
+        0.0
+    };
+    (fraction, open_ahead)
+}

@@ -1,0 +1,5 @@
+//! Weld answers: what a technologist would otherwise cut and polish a sample for.
+
+pub mod metrics;
+
+pub use metrics::{measure, BeamTrack, WeldAnswers};
