@@ -1,14 +1,23 @@
 // Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); positions wrap
-// on periodic axes. A particle that is not a number, or leaves the domain, stops the run; one
+// on periodic axes. The reference density moves towards the one the particle's temperature and
+// liquid fraction give, with the time constant flow.relax.x: a heat step may melt a particle
+// whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
+// a pressure jump of order B that throws melt out at the sound speed; spread over a heat step
+// it swells the melt. A particle that is not a number, or leaves the domain, stops the run; one
 // that moved more than half the list's skin since the lists were built asks for a rebuild.
 #import index
 #import params
 #import heat
+#import material
+#import flags
 #import flow
 
 @group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(5) var<storage, read_write> rho_ref: array<f32>;
+@group(0) @binding(7) var<storage, read> thermal: array<vec4<f32>>;
 @group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
 @group(0) @binding(8) var<storage, read> sim: SimState;
 @group(0) @binding(9) var<storage, read> pos0: array<vec4<f32>>;
@@ -51,6 +60,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     }
     vel[i] = vec4<f32>(u, rho);
     pos[i] = vec4<f32>(p, pos0[i].w);
+    let th = thermal[i];
+    let goal = reference_density(materials[material_of(info[i])], th.x, th.w);
+    rho_ref[i] = rho_ref[i] + (goal - rho_ref[i]) * min(dt / flow.relax.x, 1.0);
     let ok = finite(p.x) && finite(p.y) && finite(p.z) && finite(u.x) && finite(u.y)
         && finite(u.z) && finite(rho) && rho > 0.0;
     if (!ok) {

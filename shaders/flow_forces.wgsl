@@ -79,7 +79,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         }
         a = a - pj.w * (pi_term + pj_term + visc) * grad;
         drho = drho + pj.w * dot(du, grad);
-        if (!has(infj, MOBILE) && len < r0) {
+        // Only metal that has never melted repels: a particle that froze a moment ago may sit
+        // closer to its liquid neighbours than r0, and a Lennard-Jones kick then throws them
+        // out; the wall pressure alone holds liquid off resolidified metal.
+        if (!has(infj, MOBILE) && !has(infj, FUSED) && len < r0) {
             let q2 = (r0 / len) * (r0 / len);
             let q6 = q2 * q2 * q2;
             a = a + flow.sound.z * (q6 * q6 - q6) / (len * len) * r;

@@ -85,8 +85,8 @@ pub fn surface(case: &Case) -> f64 {
         .unwrap_or_else(|| case.top())
 }
 
-/// Thickness for the criterion: `weld.thickness`, else the body nearest the beam's start in
-/// the xy plane, from its bottom to the surface.
+/// Thickness for the criterion: `weld.thickness`, else that of the plate the beam enters: of
+/// the bodies whose top is the surface, the one nearest the beam's start in the xy plane.
 pub fn thickness(case: &Case) -> f64 {
     if let Some(t) = case.spec.weld.thickness {
         return t;
@@ -101,6 +101,7 @@ pub fn thickness(case: &Case) -> f64 {
     case.bodies
         .iter()
         .filter(|b| b.fixed_temperature.is_none() && !b.rigid)
+        .filter(|b| (b.max[2] - top).abs() < 0.5 * case.dx())
         .min_by(|a, b| dist(a).total_cmp(&dist(b)))
         .map_or(0.0, |b| top - b.min[2])
 }
@@ -227,11 +228,18 @@ pub fn measure(
         let b = &case.bodies[s.body(i)];
         (b.spacing[0], b.spacing[1] * b.spacing[2])
     };
-    a.fusion_area_m2 = fused
+    // The lattice column of fused particles nearest the plane, then its cells.
+    let nearest = fused
         .iter()
-        .filter(|&&i| (s.pos[i][0] - section).abs() < 0.5 * cell(i).0)
-        .map(|&i| cell(i).1)
-        .sum();
+        .map(|&i| s.pos[i][0])
+        .min_by(|a, b| (a - section).abs().total_cmp(&(b - section).abs()));
+    if let Some(xc) = nearest {
+        a.fusion_area_m2 = fused
+            .iter()
+            .filter(|&&i| (s.pos[i][0] - xc).abs() < 0.25 * cell(i).0)
+            .map(|&i| cell(i).1)
+            .sum();
+    }
     a.achieved = thickness > 0.0 && a.penetration_depth_m >= 0.75 * thickness;
     // Evaporated depth: the evaporated volume over the bead's top area so far.
     let rho = case
@@ -250,17 +258,12 @@ pub fn measure(
 }
 
 /// Bridged fraction of the gap plane behind the beam, and whether it is empty ahead of it.
-/// The plane is cut into cells of one spacing in x and z; a cell is inside the fused zone when
-/// the particles facing it from both sides of the gap have fused, and filled when a particle
-/// sits in the slot there.
-fn gap_state(
-    case: &Case,
-    s: &Snapshot,
-    f: &Fusion,
-    g: &Gap,
-    beam: &BeamTrack,
-    depth: f64,
-) -> (f64, bool) {
+/// The plane is cut into cells of one spacing in x and z. A cell is inside the fused zone when
+/// the fused zone spans the gap there: fused particles within one and a half spacings of both
+/// faces, or resolidified metal in the slot itself, which is what bridges it. Cells where any
+/// of that is still liquid are left out: the weld has not set there yet. Behind the beam: from a spot radius past the start to a spot radius behind
+/// the axis; ahead: from two spot radii before the axis to a spacing before the gap's end.
+fn gap_state(case: &Case, s: &Snapshot, f: &Fusion, g: &Gap, beam: &BeamTrack, depth: f64) -> (f64, bool) {
     let dx = case.dx();
     let top = surface(case);
     let nx = ((g.x[1] - g.x[0]) / dx).ceil() as usize;
@@ -271,34 +274,32 @@ fn gap_state(
         (ix >= 0.0 && iz >= 0.0 && (ix as usize) < nx && (iz as usize) < nz)
             .then(|| ix as usize * nz + iz as usize)
     };
-    let mut fused_lo = vec![false; nx * nz];
-    let mut fused_hi = vec![false; nx * nz];
+    let mut sides = vec![[false; 2]; nx * nz];
     let mut filled = vec![false; nx * nz];
+    let mut liquid = vec![false; nx * nz];
     let mut open_ahead = true;
-    let ahead = beam.now_x + beam.spot_radius;
+    let ahead = (beam.now_x + 2.0 * beam.spot_radius, g.x[1] - dx);
+    let window = (g.y_lo - 1.5 * dx, g.y_hi + 1.5 * dx);
     for i in 0..s.len() {
         if s.removed(i) {
             continue;
         }
         let p = s.pos[i];
         let in_slot = p[1] > g.y_lo && p[1] < g.y_hi;
-        if in_slot && p[0] > ahead && p[2] < top {
+        if in_slot && p[0] > ahead.0 && p[0] < ahead.1 && p[2] < top {
             open_ahead = false;
         }
-        let Some(c) = cell_of(p) else { continue };
-        if in_slot {
-            filled[c] = true;
-        } else if f.fused(i) && (g.y_lo - p[1]).abs() < 1.5 * dx {
-            fused_lo[c] = true;
-        } else if f.fused(i) && (p[1] - g.y_hi).abs() < 1.5 * dx {
-            fused_hi[c] = true;
+        if p[1] < window.0 || p[1] > window.1 {
+            continue;
         }
+        let Some(c) = cell_of(p) else { continue };
+        liquid[c] |= s.mobile(i);
+        if !in_slot && f.fused(i) {
+            sides[c][(p[1] > g.y_hi) as usize] = true;
+        }
+        filled[c] |= in_slot && s.fused(i) && !s.mobile(i);
     }
-    // Behind the beam: from the start (plus a spot) to a spot behind the axis now.
-    let (x_from, x_to) = (
-        beam.start_x + beam.spot_radius,
-        beam.now_x - 2.0 * beam.spot_radius,
-    );
+    let (x_from, x_to) = (beam.start_x + beam.spot_radius, beam.now_x - beam.spot_radius);
     let mut zone = 0usize;
     let mut bridged = 0usize;
     for ix in 0..nx {
@@ -308,16 +309,13 @@ fn gap_state(
         }
         for iz in 0..nz {
             let c = ix * nz + iz;
-            if fused_lo[c] && fused_hi[c] {
+            let spans = (sides[c][0] && sides[c][1]) || filled[c];
+            if spans && !liquid[c] {
                 zone += 1;
                 bridged += filled[c] as usize;
             }
         }
     }
-    let fraction = if zone > 0 {
-        bridged as f64 / zone as f64
-    } else {
-        0.0
-    };
+    let fraction = if zone > 0 { bridged as f64 / zone as f64 } else { 0.0 };
     (fraction, open_ahead)
 }
