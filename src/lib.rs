@@ -13,6 +13,7 @@ pub mod params;
 pub mod particles;
 pub mod sim;
 pub mod sph;
+pub mod study;
 pub mod validation;
 pub mod weld;
 

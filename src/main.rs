@@ -41,6 +41,44 @@ enum Command {
         /// Time every GPU kernel and print where the time went
         #[arg(long)]
         profile: bool,
+        /// Override a numeric case key, KEY=VALUE, e.g. numerics.dx=0.00025 (repeatable)
+        #[arg(long)]
+        set: Vec<String>,
+    },
+    /// A process map: one run per grid point of the varied keys, as CSV and a heat map
+    Sweep {
+        /// The case file (not needed with --merge)
+        case: Option<String>,
+        /// KEY=LO:HI:N, e.g. beam.power=2000:8000:4 (repeat for more keys)
+        #[arg(long)]
+        vary: Vec<String>,
+        /// Run only the K-th of N parts of the grid (1-based), e.g. for a cluster job array
+        #[arg(long)]
+        shard: Option<String>,
+        /// Join the shard CSVs in these directories instead of running
+        #[arg(long, num_args = 1..)]
+        merge: Vec<String>,
+        /// Directory for the map and the runs' outputs
+        #[arg(long, default_value = "sweep")]
+        out: String,
+    },
+    /// Find the value of one key that gives a target penetration depth
+    Tune {
+        case: String,
+        /// Target penetration depth (m)
+        #[arg(long)]
+        target_depth: f64,
+        /// KEY=LO:HI, e.g. beam.power=1000:10000
+        #[arg(long)]
+        vary: String,
+        /// Stop when the depth is within this of the target (m); default 2% of the target
+        #[arg(long)]
+        tolerance: Option<f64>,
+        /// Most runs
+        #[arg(long, default_value_t = 12)]
+        max_runs: usize,
+        #[arg(long, default_value = "tune")]
+        out: String,
     },
     /// Benchmark the GPU kernels on this adapter
     Bench {
@@ -79,7 +117,31 @@ fn run(cli: Cli) -> Result<(), Error> {
             out,
             quiet,
             profile,
-        } => run_case(cli.adapter.as_deref(), case, out, quiet, profile),
+            set,
+        } => run_case(cli.adapter.as_deref(), case, out, quiet, profile, &set),
+        Command::Sweep {
+            case,
+            vary,
+            shard,
+            merge,
+            out,
+        } => sweep(cli.adapter.as_deref(), case, vary, shard, merge, &out),
+        Command::Tune {
+            case,
+            target_depth,
+            vary,
+            tolerance,
+            max_runs,
+            out,
+        } => tune(
+            cli.adapter.as_deref(),
+            &case,
+            target_depth,
+            &vary,
+            tolerance,
+            max_runs,
+            &out,
+        ),
         Command::Bench {
             json,
             sizes,
@@ -229,8 +291,89 @@ fn check(path: &str) -> Result<(), Error> {
     Ok(())
 }
 
+fn sweep(
+    adapter: Option<&str>,
+    case: Option<String>,
+    vary: Vec<String>,
+    shard: Option<String>,
+    merge: Vec<String>,
+    out: &str,
+) -> Result<(), Error> {
+    use ebweld::study::sweep;
+    let out = std::path::Path::new(out);
+    if !merge.is_empty() {
+        let path = sweep::merge(&merge, out)?;
+        println!(
+            "merged map: {} and {}",
+            path.display(),
+            out.join("sweep.png").display()
+        );
+        return Ok(());
+    }
+    let case =
+        case.ok_or_else(|| Error::invalid("sweep", "give a case file, or --merge DIR..."))?;
+    let grid = sweep::Grid::from_specs(&vary)?;
+    let shard = shard.as_deref().map(sweep::parse_shard).transpose()?;
+    let gpu = Gpu::open(adapter)?;
+    eprintln!(
+        "sweep of {case}: {} points over {}{}",
+        grid.len(),
+        grid.keys.join(", "),
+        shard.map_or(String::new(), |(k, n)| format!(", shard {k} of {n}"))
+    );
+    let progress = |s: &str| eprintln!("{s}");
+    let path = sweep::sweep(&gpu, &case, &grid, shard, out, &progress)?;
+    println!("map: {}", path.display());
+    if shard.is_none_or(|(_, n)| n == 1) {
+        println!("picture: {}", out.join("sweep.png").display());
+    }
+    Ok(())
+}
+
+fn tune(
+    adapter: Option<&str>,
+    case: &str,
+    target: f64,
+    vary: &str,
+    tolerance: Option<f64>,
+    max_runs: usize,
+    out: &str,
+) -> Result<(), Error> {
+    let tol = tolerance.unwrap_or(0.02 * target);
+    let gpu = Gpu::open(adapter)?;
+    let progress = |s: &str| eprintln!("{s}");
+    let t = ebweld::study::tune::tune(
+        &gpu,
+        case,
+        vary,
+        target,
+        tol,
+        max_runs,
+        std::path::Path::new(out),
+        &progress,
+    )?;
+    let key = vary.split('=').next().unwrap_or(vary);
+    println!(
+        "{}: {key} = {:.6} gives a penetration of {:.3} mm (target {:.3} +- {:.3} mm) after {} runs; runs in {}/tune.csv",
+        if t.converged { "tuned" } else { "not converged" },
+        t.value,
+        t.depth * 1e3,
+        target * 1e3,
+        tol * 1e3,
+        t.runs.len(),
+        out
+    );
+    if t.converged {
+        Ok(())
+    } else {
+        Err(Error::Other(
+            "the target depth was not reached within the tolerance".into(),
+        ))
+    }
+}
+
 /// The built-in default weld, run when `ebweld run` is given no case.
-const DEFAULT_CASE: &str = include_str!("../cases/default.toml");
+const DEFAULT_CASE: &str = include_str!("../cases/iron_gap_ci.toml");
 
 fn run_case(
     adapter: Option<&str>,
@@ -238,14 +381,32 @@ fn run_case(
     out: String,
     quiet: bool,
     profile: bool,
+    set: &[String],
 ) -> Result<(), Error> {
-    let c = match &path {
-        Some(p) => case::load(p)?,
+    let (mut text, file) = match &path {
+        Some(p) => (
+            std::fs::read_to_string(p).map_err(|e| Error::Io {
+                path: p.clone(),
+                source: e,
+            })?,
+            p.clone(),
+        ),
         None => {
-            eprintln!("no case given: running the built-in default weld (cases/default.toml)");
-            case::from_str(DEFAULT_CASE, "cases/default.toml")?
+            eprintln!("no case given: running the built-in default weld (cases/iron_gap_ci.toml: the seed's joint gap closing, scaled)");
+            (DEFAULT_CASE.to_owned(), "cases/iron_gap_ci.toml".to_owned())
         }
     };
+    for kv in set {
+        let (key, value) = kv
+            .split_once('=')
+            .ok_or_else(|| Error::invalid("--set", format!("{kv:?} is not KEY=VALUE")))?;
+        let value: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| Error::invalid("--set", format!("{value:?} in {kv:?} is not a number")))?;
+        text = ebweld::study::keys::set(&text, key.trim(), value)?;
+    }
+    let c = case::from_str(&text, &file)?;
     let gpu = Gpu::open(adapter)?;
     if !quiet {
         eprintln!(

@@ -1,0 +1,167 @@
+//! Setting numeric keys of a case file by path ("beam.power", "body[1].initial_temperature",
+//! "beam.start[0]"), keeping the rest of the file as written.
+
+use crate::error::{Error, Result};
+
+enum Seg {
+    Key(String),
+    Index(usize),
+}
+
+fn segments(path: &str) -> Result<Vec<Seg>> {
+    let mut out = Vec::new();
+    for part in path.split('.') {
+        let (name, mut rest) = match part.find('[') {
+            Some(b) => (&part[..b], &part[b..]),
+            None => (part, ""),
+        };
+        if name.is_empty() {
+            return Err(Error::invalid(path, "empty key in the path"));
+        }
+        out.push(Seg::Key(name.to_owned()));
+        while let Some(r) = rest.strip_prefix('[') {
+            let e = r
+                .find(']')
+                .ok_or_else(|| Error::invalid(path, "unclosed ["))?;
+            let i = r[..e]
+                .parse()
+                .map_err(|_| Error::invalid(path, format!("bad index {:?}", &r[..e])))?;
+            out.push(Seg::Index(i));
+            rest = &r[e + 1..];
+        }
+    }
+    Ok(out)
+}
+
+/// The case text with the numeric key at `path` set to `value` (created if its table exists).
+pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
+    use toml_edit::{DocumentMut, Item, Value};
+    let mut doc: DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| Error::invalid("case", e.to_string()))?;
+    let segs = segments(path)?;
+    let mut item: &mut Item = doc.as_item_mut();
+    let last = segs.len() - 1;
+    for (k, seg) in segs.iter().enumerate() {
+        let next = match seg {
+            Seg::Key(key) => {
+                let table = item.as_table_like_mut().ok_or_else(|| {
+                    Error::invalid(path, format!("{key:?} is not inside a table"))
+                })?;
+                if table.get(key).is_none() && k == last {
+                    table.insert(key, toml_edit::value(value));
+                    return Ok(doc.to_string());
+                }
+                table
+                    .get_mut(key)
+                    .ok_or_else(|| Error::invalid(path, format!("no key {key:?} in the case")))?
+            }
+            Seg::Index(i) => match item {
+                Item::ArrayOfTables(a) => {
+                    let t = a
+                        .get_mut(*i)
+                        .ok_or_else(|| Error::invalid(path, format!("no element {i}")))?;
+                    // Arrays of tables hold tables: continue from one as an item.
+                    let rest: Vec<String> = segs[k + 1..]
+                        .iter()
+                        .map(|s| match s {
+                            Seg::Key(n) => n.clone(),
+                            Seg::Index(i) => format!("[{i}]"),
+                        })
+                        .collect();
+                    let sub = rest.join(".").replace(".[", "[");
+                    let mut inner = DocumentMut::new();
+                    *inner.as_table_mut() = t.clone();
+                    let changed = set(&inner.to_string(), &sub, value)?;
+                    let parsed: DocumentMut = changed.parse().unwrap();
+                    *t = parsed.as_table().clone();
+                    return Ok(doc.to_string());
+                }
+                Item::Value(Value::Array(a)) => {
+                    if k != last {
+                        return Err(Error::invalid(path, "only numbers can be set in arrays"));
+                    }
+                    let slot = a
+                        .get_mut(*i)
+                        .ok_or_else(|| Error::invalid(path, format!("no element {i}")))?;
+                    if slot.as_float().is_none() && slot.as_integer().is_none() {
+                        return Err(Error::invalid(path, "is not a number"));
+                    }
+                    *slot = Value::from(value);
+                    return Ok(doc.to_string());
+                }
+                _ => return Err(Error::invalid(path, "is not an array")),
+            },
+        };
+        item = next;
+    }
+    match item {
+        // An integer key stays an integer when the value is whole.
+        Item::Value(v) if v.as_integer().is_some() && value.fract() == 0.0 => {
+            *v = Value::from(value as i64);
+            Ok(doc.to_string())
+        }
+        Item::Value(v) if v.as_float().is_some() || v.as_integer().is_some() => {
+            *v = Value::from(value);
+            Ok(doc.to_string())
+        }
+        _ => Err(Error::invalid(path, "is not a number in the case")),
+    }
+}
+
+/// Parses "key=lo:hi:n" (sweep) or "key=lo:hi" (tune) into (key, lo, hi, n).
+pub fn parse_vary(spec: &str, with_count: bool) -> Result<(String, f64, f64, usize)> {
+    let bad = |why: &str| Error::invalid("--vary", format!("{spec:?}: {why}"));
+    let (key, range) = spec
+        .split_once('=')
+        .ok_or_else(|| bad("expected KEY=LO:HI"))?;
+    let parts: Vec<&str> = range.split(':').collect();
+    let want = if with_count { 3 } else { 2 };
+    if parts.len() != want {
+        return Err(bad(if with_count {
+            "expected KEY=LO:HI:N"
+        } else {
+            "expected KEY=LO:HI"
+        }));
+    }
+    let num = |s: &str| {
+        s.trim()
+            .parse::<f64>()
+            .map_err(|_| bad(&format!("{s:?} is not a number")))
+    };
+    let (lo, hi) = (num(parts[0])?, num(parts[1])?);
+    let n = if with_count {
+        parts[2]
+            .trim()
+            .parse::<usize>()
+            .ok()
+            .filter(|&n| n >= 1)
+            .ok_or_else(|| bad("the count must be a whole number >= 1"))?
+    } else {
+        2
+    };
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Err(bad("bounds must be finite"));
+    }
+    Ok((key.trim().to_owned(), lo, hi, n))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    const T: &str = "[beam]\npower = 100.0\nstart = [1.0, 2.0]\n\n[[body]]\nmin = [0.0, 0.0, 0.0]\ninitial_temperature = 300.0\n\n[[body]]\ninitial_temperature = 400.0\n";
+    #[test]
+    fn sets_keys() {
+        let s = set(T, "beam.power", 250.0).unwrap();
+        assert!(s.contains("power = 250.0"), "{s}");
+        let s = set(T, "beam.start[1]", 5.0).unwrap();
+        assert!(s.contains("start = [1.0, 5.0]"), "{s}");
+        let s = set(T, "body[1].initial_temperature", 500.0).unwrap();
+        let v: toml::Table = s.parse().unwrap();
+        assert_eq!(v["body"][1]["initial_temperature"].as_float(), Some(500.0));
+        assert_eq!(v["body"][0]["initial_temperature"].as_float(), Some(300.0));
+        let s = set(T, "beam.speed", 0.01).unwrap();
+        assert!(s.contains("speed = 0.01"));
+        assert!(set(T, "nothere.x", 1.0).is_err());
+    }
+}
