@@ -316,6 +316,9 @@ pub struct Output {
     /// simulated time between outputs (s); default: end_time / 10
     #[serde(default)]
     pub interval: Option<f64>,
+    /// simulated time between rows of series.csv (s); default: interval / 10
+    #[serde(default)]
+    pub series_interval: Option<f64>,
     /// PNG slices of temperature and phase
     #[serde(default = "yes")]
     pub slices: bool,
@@ -335,6 +338,7 @@ impl Default for Output {
     fn default() -> Self {
         Output {
             interval: None,
+            series_interval: None,
             slices: true,
             vtk: false,
             image_width: default_width(),

@@ -78,6 +78,14 @@ impl Case {
             .interval
             .unwrap_or(self.spec.numerics.end_time / 10.0)
     }
+    /// Interval between time-series rows (s): never longer than the output interval.
+    pub fn series_interval(&self) -> f64 {
+        let frames = self.output_interval();
+        self.spec
+            .output
+            .series_interval
+            .map_or(frames / 10.0, |s| s.min(frames))
+    }
 }
 
 const AXES: [&str; 3] = ["x", "y", "z"];
@@ -385,6 +393,9 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     if let Some(i) = spec.output.interval {
         c.positive("output.interval", i);
+    }
+    if let Some(i) = spec.output.series_interval {
+        c.positive("output.series_interval", i);
     }
     if !(64..=8192).contains(&spec.output.image_width) {
         c.fail(

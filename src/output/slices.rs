@@ -173,6 +173,16 @@ fn layout(width: u32, plane: &Plane) -> Layout {
     }
 }
 
+/// The pixel of a picture of `width` that shows the point (u, v) of `plane` (m, in the plane's
+/// own coordinates, as its axes label them).
+pub fn pixel_of(width: u32, plane: &Plane, u: f64, v: f64) -> (i64, i64) {
+    let l = layout(width, plane);
+    (
+        l.fx + ((u - plane.u0) * l.scale) as i64,
+        l.fy + l.fh as i64 - 1 - ((v - plane.v0) * l.scale) as i64,
+    )
+}
+
 /// The sample grid a picture of `width` needs for `plane`.
 pub fn grid_for(width: u32, plane: &Plane) -> (u32, u32) {
     let l = layout(width, plane);

@@ -392,21 +392,7 @@ impl Simulation {
 
     /// Where the beam's axis is now (m), and where it started.
     pub fn beam_track(&self) -> Option<crate::weld::BeamTrack> {
-        let b = self.case.beam()?;
-        let mut t = self.time;
-        if let Some(ts) = b.stop_time {
-            t = t.min(ts);
-        }
-        let mut x = b.start[0] + b.speed * t;
-        if let Some(xs) = b.stop_x {
-            x = x.min(xs);
-        }
-        Some(crate::weld::BeamTrack {
-            start_x: b.start[0],
-            now_x: x,
-            y: b.start[1],
-            spot_radius: b.spot_radius,
-        })
+        crate::weld::metrics::beam_track(&self.case, self.time)
     }
 
     pub fn snapshot(&self, gpu: &Gpu) -> Snapshot {

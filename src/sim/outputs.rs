@@ -86,8 +86,10 @@ impl SeriesRow {
 
 /// The three planes of the pictures, around the bodies with a margin of two spacings: the joint
 /// plane through the beam axis (side), the top layer (top), across the beam (cross).
-pub fn planes(sim: &Simulation) -> [(&'static str, Plane); 3] {
-    let c = &sim.case;
+pub fn planes(
+    c: &crate::case::Case,
+    beam: Option<&crate::weld::BeamTrack>,
+) -> [(&'static str, Plane); 3] {
     let dx = c.dx();
     let m = 2.0 * dx;
     let mut lo = [f64::INFINITY; 3];
@@ -103,11 +105,9 @@ pub fn planes(sim: &Simulation) -> [(&'static str, Plane); 3] {
         hi[a] = hi[a].min(c.domain_max[a]);
     }
     let top = crate::weld::metrics::surface(c);
-    let (bx, by) = sim
-        .beam_track()
-        .map_or((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), |b| {
-            (b.now_x, b.y)
-        });
+    let (bx, by) = beam.map_or((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), |b| {
+        (b.now_x, b.y)
+    });
     let bx = bx.clamp(lo[0], hi[0]);
     let side = Plane {
         origin: [lo[0], by, lo[2]],
@@ -161,7 +161,7 @@ pub fn pictures(gpu: &Gpu, sim: &mut Simulation, dir: &Path, suffix: &str) -> Re
         format!("{view}, t = {time:.4} s{b}")
     };
     let mut out = Vec::new();
-    for (name, plane) in planes(sim) {
+    for (name, plane) in planes(&sim.case, beam.as_ref()) {
         let (w, h) = slices::grid_for(width, &plane);
         let px = sim.sample_plane(gpu, &plane, w, h);
         let beam_uv = beam.as_ref().map(|b| match name {

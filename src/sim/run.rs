@@ -47,6 +47,8 @@ fn progress_bar(quiet: bool, end: f64) -> indicatif::ProgressBar {
 struct Output {
     series: std::fs::File,
     series_path: PathBuf,
+    /// the weld answers at every output (with a beam)
+    weld: Option<(std::fs::File, PathBuf)>,
     frame: usize,
     vtk_frames: Vec<(f64, PathBuf)>,
     /// melt depth at the last output (m), for the progress line
@@ -55,7 +57,11 @@ struct Output {
 }
 
 impl Output {
-    fn write(&mut self, gpu: &Gpu, sim: &mut Simulation, out: &Path) -> Result<()> {
+    /// A row of series.csv, once per simulated time.
+    fn row(&mut self, gpu: &Gpu, sim: &Simulation) -> Result<()> {
+        if self.rows.last().is_some_and(|r| r.time == sim.time) {
+            return Ok(());
+        }
         let a = sim.audit(gpu);
         let snap = sim.snapshot(gpu);
         let pool = outputs::melt_pool(sim, &snap);
@@ -72,6 +78,20 @@ impl Output {
         writeln!(self.series, "{}", row.csv()).map_err(|e| io_err(&self.series_path, e))?;
         self.depth = pool.depth;
         self.rows.push(row);
+        Ok(())
+    }
+
+    /// A frame: its series row, the weld answers, pictures and VTK.
+    fn frame(&mut self, gpu: &Gpu, sim: &mut Simulation, out: &Path) -> Result<()> {
+        self.row(gpu, sim)?;
+        let a = sim.audit(gpu);
+        let snap = sim.snapshot(gpu);
+        if let (Some((f, path)), Some(b)) = (&mut self.weld, sim.beam_track()) {
+            let e = &a.energy;
+            let w =
+                crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j);
+            writeln!(f, "{}", weld_row(sim.time, b.now_x, &w)).map_err(|e| io_err(path, e))?;
+        }
         let (slices, vtk) = (sim.case.spec.output.slices, sim.case.spec.output.vtk);
         if slices {
             outputs::pictures(
@@ -112,13 +132,13 @@ impl Output {
                     label: "melt depth (mm)".into(),
                     points: depth,
                     color: PALETTE[0],
-                    markers: true,
+                    markers: self.rows.len() <= 30,
                 },
                 Series {
                     label: "max temperature (1000 K)".into(),
                     points: peak,
                     color: PALETTE[1],
-                    markers: true,
+                    markers: self.rows.len() <= 30,
                 },
             ],
             width: 800,
@@ -126,6 +146,23 @@ impl Output {
         }
         .save(path)
     }
+}
+
+const WELD_HEADER: &str = "time_s,beam_x_m,penetration_depth_m,width_m,fusion_area_m2,achieved,\
+gap_bridged_fraction,gap_open_ahead,evaporated_mass_kg";
+
+fn weld_row(t: f64, beam_x: f64, w: &crate::weld::WeldAnswers) -> String {
+    format!(
+        "{t:.9e},{beam_x:.6e},{:.6e},{:.6e},{:.6e},{},{},{},{:.6e}",
+        w.penetration_depth_m,
+        w.width_m,
+        w.fusion_area_m2,
+        w.achieved,
+        w.gap_bridged_fraction
+            .map_or(String::new(), |g| format!("{g:.4}")),
+        w.gap_open_ahead.map_or(String::new(), |g| g.to_string()),
+        w.evaporated_mass_kg
+    )
 }
 
 /// Runs a case to its end time, writing outputs under `opts.out`.
@@ -139,9 +176,18 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     let series_path = opts.out.join("series.csv");
     let mut series = std::fs::File::create(&series_path).map_err(|e| io_err(&series_path, e))?;
     writeln!(series, "{SERIES_HEADER}").map_err(|e| io_err(&series_path, e))?;
+    let weld = if sim.case.beam().is_some() {
+        let path = opts.out.join("weld.csv");
+        let mut f = std::fs::File::create(&path).map_err(|e| io_err(&path, e))?;
+        writeln!(f, "{WELD_HEADER}").map_err(|e| io_err(&path, e))?;
+        Some((f, path))
+    } else {
+        None
+    };
     let mut out = Output {
         series,
         series_path,
+        weld,
         frame: 0,
         vtk_frames: Vec::new(),
         depth: 0.0,
@@ -150,21 +196,32 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     let pb = progress_bar(opts.quiet, end);
     let dt = sim.heat_dt();
     let mut next = interval.min(end);
-    out.write(gpu, &mut sim, &opts.out)?;
+    out.frame(gpu, &mut sim, &opts.out)?;
     let timer_ref = opts.profile.then_some(&timer);
+    // Series rows after the first step past each series interval: the steps follow the frames
+    // only, so how often the series is written does not change the answer.
+    let every = sim.case.series_interval();
+    let mut next_row = every;
+    let mut row_error = None;
     loop {
-        let depth = out.depth;
         sim.advance_to(gpu, next, timer_ref, &mut |s: &Simulation| {
+            if s.time >= next_row * (1.0 - 1e-9) && row_error.is_none() {
+                row_error = out.row(gpu, s).err();
+                next_row = (s.time / every).floor() * every + every;
+            }
             pb.set_position((1000.0 * s.time / end) as u64);
             pb.set_message(format!(
                 "t = {:.4} / {end:.4} s, step {}, dt {:.2e} s, melt depth {:.2} mm",
                 s.time,
                 s.steps,
                 s.last_dt,
-                depth * 1e3
+                out.depth * 1e3
             ));
         })?;
-        out.write(gpu, &mut sim, &opts.out)?;
+        if let Some(e) = row_error.take() {
+            return Err(e);
+        }
+        out.frame(gpu, &mut sim, &opts.out)?;
         if next >= end * (1.0 - 1e-12) {
             break;
         }
@@ -262,7 +319,11 @@ pub fn report(s: &Summary, out: &Path) -> String {
             r += &format!(
                 "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",
                 g * 100.0,
-                if w.gap_open_ahead == Some(true) { "open" } else { "not open" }
+                match w.gap_open_ahead {
+                    Some(true) => "open",
+                    Some(false) => "not open",
+                    None => "not measured (the beam is at the end of the gap)",
+                }
             );
         }
         r += &format!(

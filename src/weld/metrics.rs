@@ -28,7 +28,8 @@ pub struct WeldAnswers {
     /// without a gap
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gap_bridged_fraction: Option<f64>,
-    /// no particle in the gap ahead of the beam; absent without a gap
+    /// no particle in the gap ahead of the beam; absent without a gap or with less than a
+    /// spacing of it left ahead
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gap_open_ahead: Option<bool>,
     pub evaporated_mass_kg: f64,
@@ -46,6 +47,26 @@ pub struct BeamTrack {
     pub now_x: f64,
     pub y: f64,
     pub spot_radius: f64,
+}
+
+/// The beam's track at time t: the axis moves from its start at the travel speed until its
+/// stop.
+pub fn beam_track(case: &Case, t: f64) -> Option<BeamTrack> {
+    let b = case.beam()?;
+    let mut t = t;
+    if let Some(ts) = b.stop_time {
+        t = t.min(ts);
+    }
+    let mut x = b.start[0] + b.speed * t;
+    if let Some(xs) = b.stop_x {
+        x = x.min(xs);
+    }
+    Some(BeamTrack {
+        start_x: b.start[0],
+        now_x: x,
+        y: b.start[1],
+        spot_radius: b.spot_radius,
+    })
 }
 
 /// The joint gap between two bodies: the slot y_lo < y < y_hi over x, z ranges.
@@ -110,6 +131,9 @@ struct Fusion<'a> {
     s: &'a Snapshot,
     /// peak enthalpy minus the fused threshold, per particle
     phi: Vec<f64>,
+    /// particles by lattice cell of one spacing, for neighbour lookups
+    cells: std::collections::HashMap<[i64; 3], Vec<usize>>,
+    dx: f64,
 }
 
 impl<'a> Fusion<'a> {
@@ -120,7 +144,18 @@ impl<'a> Fusion<'a> {
                 s.peak_enthalpy[i] - (m.h_melt_start() + 0.5 * m.latent_heat_fusion)
             })
             .collect();
-        Fusion { s, phi }
+        let dx = case.dx();
+        let mut cells: std::collections::HashMap<[i64; 3], Vec<usize>> = Default::default();
+        for i in 0..s.len() {
+            if !s.removed(i) {
+                cells.entry(Self::key(s.pos[i], dx)).or_default().push(i);
+            }
+        }
+        Fusion { s, phi, cells, dx }
+    }
+
+    fn key(p: [f64; 3], dx: f64) -> [i64; 3] {
+        [0, 1, 2].map(|a| (p[a] / dx).floor() as i64)
     }
 
     fn fused(&self, i: usize) -> bool {
@@ -136,7 +171,7 @@ impl<'a> Fusion<'a> {
     }
 
     /// The unfused particle nearest to i along `axis` in direction `dir`, within `lateral` of i
-    /// on the other axes and `reach` along the axis.
+    /// on the other axes and `reach` along the axis (both at most two spacings).
     fn next_unfused(
         &self,
         i: usize,
@@ -146,19 +181,33 @@ impl<'a> Fusion<'a> {
         reach: f64,
     ) -> Option<usize> {
         let p = self.s.pos[i];
-        (0..self.s.len())
-            .filter(|&j| !self.fused(j) && !self.s.removed(j))
-            .filter(|&j| {
-                let q = self.s.pos[j];
-                let along = (q[axis] - p[axis]) * dir;
-                along > 0.0
-                    && along < reach
-                    && (0..3).all(|a| a == axis || (q[a] - p[a]).abs() < lateral)
-            })
-            .min_by(|&a, &b| {
-                let d = |j: usize| (self.s.pos[j][axis] - p[axis]).abs();
-                d(a).total_cmp(&d(b))
-            })
+        let c = Self::key(p, self.dx);
+        let mut best: Option<(f64, usize)> = None;
+        for a in -2..=2i64 {
+            for b in -2..=2i64 {
+                for d in -2..=2i64 {
+                    let Some(list) = self.cells.get(&[c[0] + a, c[1] + b, c[2] + d]) else {
+                        continue;
+                    };
+                    for &j in list {
+                        if self.fused(j) {
+                            continue;
+                        }
+                        let q = self.s.pos[j];
+                        let along = (q[axis] - p[axis]) * dir;
+                        let near = (0..3).all(|k| k == axis || (q[k] - p[k]).abs() < lateral);
+                        if along > 0.0
+                            && along < reach
+                            && near
+                            && best.is_none_or(|(x, _)| along < x)
+                        {
+                            best = Some((along, j));
+                        }
+                    }
+                }
+            }
+        }
+        best.map(|b| b.1)
     }
 }
 
@@ -252,7 +301,7 @@ pub fn measure(
     if let Some(g) = find_gap(case) {
         let (bridged, open) = gap_state(case, s, &f, &g, beam, a.penetration_depth_m);
         a.gap_bridged_fraction = Some(bridged);
-        a.gap_open_ahead = Some(open);
+        a.gap_open_ahead = open;
     }
     a
 }
@@ -263,7 +312,14 @@ pub fn measure(
 /// faces, or resolidified metal in the slot itself, which is what bridges it. Cells where any
 /// of that is still liquid are left out: the weld has not set there yet. Behind the beam: from a spot radius past the start to a spot radius behind
 /// the axis; ahead: from two spot radii before the axis to a spacing before the gap's end.
-fn gap_state(case: &Case, s: &Snapshot, f: &Fusion, g: &Gap, beam: &BeamTrack, depth: f64) -> (f64, bool) {
+fn gap_state(
+    case: &Case,
+    s: &Snapshot,
+    f: &Fusion,
+    g: &Gap,
+    beam: &BeamTrack,
+    depth: f64,
+) -> (f64, Option<bool>) {
     let dx = case.dx();
     let top = surface(case);
     let nx = ((g.x[1] - g.x[0]) / dx).ceil() as usize;
@@ -286,7 +342,9 @@ fn gap_state(case: &Case, s: &Snapshot, f: &Fusion, g: &Gap, beam: &BeamTrack, d
         }
         let p = s.pos[i];
         let in_slot = p[1] > g.y_lo && p[1] < g.y_hi;
-        if in_slot && p[0] > ahead.0 && p[0] < ahead.1 && p[2] < top {
+        // The slot is bounded in z by the faces: a backing strip below is not in it.
+        let in_slot_z = p[2] > g.z[0] && p[2] < g.z[1];
+        if in_slot && in_slot_z && p[0] > ahead.0 && p[0] < ahead.1 {
             open_ahead = false;
         }
         if p[1] < window.0 || p[1] > window.1 {
@@ -299,7 +357,10 @@ fn gap_state(case: &Case, s: &Snapshot, f: &Fusion, g: &Gap, beam: &BeamTrack, d
         }
         filled[c] |= in_slot && s.fused(i) && !s.mobile(i);
     }
-    let (x_from, x_to) = (beam.start_x + beam.spot_radius, beam.now_x - beam.spot_radius);
+    let (x_from, x_to) = (
+        beam.start_x + beam.spot_radius,
+        beam.now_x - beam.spot_radius,
+    );
     let mut zone = 0usize;
     let mut bridged = 0usize;
     for ix in 0..nx {
@@ -316,6 +377,12 @@ fn gap_state(case: &Case, s: &Snapshot, f: &Fusion, g: &Gap, beam: &BeamTrack, d
             }
         }
     }
-    let fraction = if zone > 0 { bridged as f64 / zone as f64 } else { 0.0 };
-    (fraction, open_ahead)
+    let fraction = if zone > 0 {
+        bridged as f64 / zone as f64
+    } else {
+        0.0
+    };
+    // No answer once less than a spacing of gap is left ahead of the beam.
+    let open = (ahead.1 - ahead.0 >= dx).then_some(open_ahead);
+    (fraction, open)
 }
