@@ -1,5 +1,5 @@
 //! Decision 9: heat may take a longer step than the flow. A small weld with a flowing melt pool,
-//! short heat steps (about 20 flow steps each) against the default ones (some 250): what the
+//! short heat steps (about 8 flow steps each) against the default ones (some 170): what the
 //! long steps cost, with the melt flowing and without it (the step length alone), and that the
 //! penetration does not change beyond one particle spacing.
 
@@ -86,7 +86,7 @@ fn difference(a: &ebweld::sim::Snapshot, b: &ebweld::sim::Snapshot) -> f64 {
 
 #[test]
 fn heat_steps_spanning_many_flow_steps_cost_little_beyond_their_length() {
-    // Short heat steps (0.16 ms, about 20 flow steps) against the default (about 4 ms, some 250
+    // Short heat steps (0.16 ms, about 8 flow steps) against the default (about 4 ms, some 170
     // flow steps), with the melt flowing and, for the step-length error alone, without.
     let short = 1.6e-4;
     let (flow_short, fused_short) = run(true, Some(short));

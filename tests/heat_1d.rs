@@ -58,34 +58,6 @@ fn periodic_bar_matches_erfc_with_second_order() {
 }
 
 #[test]
-#[ignore]
-fn profile_probe() {
-    let gpu = common::gpu();
-    let text = erfc_bar::case_text(40, true, "cg", 1.0);
-    let c = case::from_str(&text, "bar.toml").unwrap();
-    let mut sim = Simulation::new(&gpu, c).unwrap();
-    let timer = ebweld::gpu::Timer::new(&gpu, true);
-    let start = std::time::Instant::now();
-    sim.advance_to(&gpu, 0.02, Some(&timer), &mut |_| {})
-        .unwrap();
-    println!(
-        "wall {:.3} s, steps {}, iters {}",
-        start.elapsed().as_secs_f64(),
-        sim.steps,
-        sim.iterations_total
-    );
-    println!("{}", timer.profile().table());
-    println!("gpu total {:.3}", timer.profile().total_seconds());
-    let start = std::time::Instant::now();
-    sim.advance_to(&gpu, 0.04, None, &mut |_| {}).unwrap();
-    println!(
-        "untimed wall {:.3} s, steps {}",
-        start.elapsed().as_secs_f64(),
-        sim.steps
-    );
-}
-
-#[test]
 fn free_side_faces_match_erfc_as_well_as_periodic_ones() {
     let periodic = run_bar(20, true, "cg");
     let free = run_bar(20, false, "cg");
