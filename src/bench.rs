@@ -169,20 +169,7 @@ fn heat_block_case(n: u64, solver: &str) -> String {
 min = [0.0, 0.0, {zlo}]
 max = [{side}, {side}, 0.0]
 
-[materials.m]
-solid_density = 8000.0
-solid = [{{ T = 300.0, cp = 500.0, conductivity = 50.0 }}]
-liquid_cp = 500.0
-liquid_conductivity = 50.0
-liquid_density = 8000.0
-liquid_density_slope = 0.0
-melting_temperature = 1e5
-latent_heat_fusion = 1e5
-boiling_temperature = 2e5
-latent_heat_vaporisation = 1e6
-gas_cp = 500.0
-gas_conductivity = 1.0
-molar_mass = 0.05
+{material}
 
 [[body]]
 min = [0.0, 0.0, {zlo}]
@@ -208,6 +195,7 @@ max_iterations = 200
         zlo = -side,
         r = side / 4.0,
         c = side / 2.0,
+        material = crate::validation::materials::constant_steel("m"),
     )
 }
 

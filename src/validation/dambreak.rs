@@ -19,20 +19,7 @@ min = [{mw}, 0.0, {mw}]
 max = [{lw}, {slab}, {top}]
 periodic = ["y"]
 
-[materials.water]
-solid_density = 1000.0
-solid = [{{ T = 200.0, cp = 2100.0, conductivity = 2.2 }}]
-liquid_cp = 4180.0
-liquid_conductivity = 0.6
-liquid_density = 1000.0
-liquid_density_slope = 0.0
-melting_temperature = 273.15
-latent_heat_fusion = 334e3
-boiling_temperature = 373.15
-latent_heat_vaporisation = 2.26e6
-gas_cp = 2000.0
-gas_conductivity = 0.02
-molar_mass = 0.018
+{water}
 
 [[body]]
 name = "water column"
@@ -82,6 +69,7 @@ expected_velocity = {v}
         lw = len + wall,
         h = 2.0 * a,
         v = (2.0 * 9.81 * 2.0 * a).sqrt(),
+        water = super::materials::WATER,
     )
 }
 

@@ -14,20 +14,7 @@ title = "3D dam break (SPHERIC test 2, PySPH dam_break_3d geometry), dx = {dx} m
 min = [{xl}, {yl}, {zl}]
 max = [{xh}, {yh}, 1.5]
 
-[materials.water]
-solid_density = 1000.0
-solid = [{{ T = 200.0, cp = 2100.0, conductivity = 2.2 }}]
-liquid_cp = 4180.0
-liquid_conductivity = 0.6
-liquid_density = 1000.0
-liquid_density_slope = 0.0
-melting_temperature = 273.15
-latent_heat_fusion = 334e3
-boiling_temperature = 373.15
-latent_heat_vaporisation = 2.26e6
-gas_cp = 2000.0
-gas_conductivity = 0.02
-molar_mass = 0.018
+{water}
 
 [[body]]
 name = "water"
@@ -101,5 +88,6 @@ expected_velocity = 3.285
         zl = -w,
         xh = len + w,
         yh = half + w,
+        water = super::materials::WATER,
     )
 }

@@ -37,20 +37,7 @@ min = [{xmin}, 0.0, 0.0]
 max = [{len}, {side}, {side}]
 periodic = {periodic}
 
-[materials.bar]
-solid_density = 8000.0
-solid = [{{ T = 300.0, cp = 500.0, conductivity = 50.0 }}]
-liquid_cp = 500.0
-liquid_conductivity = 50.0
-liquid_density = 8000.0
-liquid_density_slope = 0.0
-melting_temperature = 1e5
-latent_heat_fusion = 1e5
-boiling_temperature = 2e5
-latent_heat_vaporisation = 1e6
-gas_cp = 500.0
-gas_conductivity = 1.0
-molar_mass = 0.05
+{material}
 
 [[body]]
 name = "wall"
@@ -76,6 +63,7 @@ diffusion_number = {diffusion_number}
 "#,
         xmin = -wall,
         t_end = end_time(),
+        material = super::materials::constant_steel("bar"),
     )
 }
 

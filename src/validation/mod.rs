@@ -3,4 +3,5 @@
 pub mod dambreak;
 pub mod dambreak3d;
 pub mod erfc_bar;
+pub mod materials;
 pub mod special;

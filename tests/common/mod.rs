@@ -75,24 +75,7 @@ molar_mass = 0.05
     )
 }
 
-/// A water-like TOML material for flow validation: liquid at room temperature, solid density
-/// equal to the liquid's so rigid walls of it hold the same mass per particle.
+/// The water-like TOML material of the flow validation cases.
 pub fn water() -> String {
-    r#"
-[materials.water]
-solid_density = 1000.0
-solid = [{ T = 200.0, cp = 2100.0, conductivity = 2.2 }]
-liquid_cp = 4180.0
-liquid_conductivity = 0.6
-liquid_density = 1000.0
-liquid_density_slope = 0.0
-melting_temperature = 273.15
-latent_heat_fusion = 334e3
-boiling_temperature = 373.15
-latent_heat_vaporisation = 2.26e6
-gas_cp = 2000.0
-gas_conductivity = 0.02
-molar_mass = 0.018
-"#
-    .to_owned()
+    ebweld::validation::materials::WATER.to_owned()
 }

@@ -1,0 +1,44 @@
+//! TOML materials of the validation cases, shared by the tests and the benchmark.
+
+/// A water-like material for flow validation: liquid at room temperature, solid density equal
+/// to the liquid's so that rigid walls of it hold the same mass per particle.
+pub const WATER: &str = r#"
+[materials.water]
+solid_density = 1000.0
+solid = [{ T = 200.0, cp = 2100.0, conductivity = 2.2 }]
+liquid_cp = 4180.0
+liquid_conductivity = 0.6
+liquid_density = 1000.0
+liquid_density_slope = 0.0
+melting_temperature = 273.15
+latent_heat_fusion = 334e3
+boiling_temperature = 373.15
+latent_heat_vaporisation = 2.26e6
+gas_cp = 2000.0
+gas_conductivity = 0.02
+molar_mass = 0.018
+"#;
+
+/// A steel-like material with constant properties (8000 kg/m^3, cp 500 J/(kg K), conductivity
+/// 50 W/(m K), diffusivity 1.25e-5 m^2/s) that never melts at the temperatures of a conduction
+/// test, under the name `name`.
+pub fn constant_steel(name: &str) -> String {
+    format!(
+        r#"
+[materials.{name}]
+solid_density = 8000.0
+solid = [{{ T = 300.0, cp = 500.0, conductivity = 50.0 }}]
+liquid_cp = 500.0
+liquid_conductivity = 50.0
+liquid_density = 8000.0
+liquid_density_slope = 0.0
+melting_temperature = 1e5
+latent_heat_fusion = 1e5
+boiling_temperature = 2e5
+latent_heat_vaporisation = 1e6
+gas_cp = 500.0
+gas_conductivity = 1.0
+molar_mass = 0.05
+"#
+    )
+}
