@@ -140,15 +140,28 @@ fn conductivity_at(m: Material, t: f32) -> f32 {
 // The seed's modified harmonic mean of two particles' conductivities, with T_ij their mean
 // temperature: a_i = chi_i(T_i) + chi_i(T_ij); chi_ij = a_i a_j / (a_i + a_j). Arguments: each
 // particle's material, temperature and own conductivity.
+// Two particles of one material (one property table) share chi(T_ij): one table lookup, not two.
 fn pair_conductivity(mi: Material, ti: f32, ki: f32, mj: Material, tj: f32, kj: f32) -> f32 {
     let tij = 0.5 * (ti + tj);
     var ai = ki + ki;
-    if (tij != ti) {
-        ai = ki + conductivity_at(mi, tij);
-    }
     var aj = kj + kj;
-    if (tij != tj) {
-        aj = kj + conductivity_at(mj, tij);
+    if (mi.table.x == mj.table.x) {
+        if (tij != ti || tij != tj) {
+            let kij = conductivity_at(mi, tij);
+            if (tij != ti) {
+                ai = ki + kij;
+            }
+            if (tij != tj) {
+                aj = kj + kij;
+            }
+        }
+    } else {
+        if (tij != ti) {
+            ai = ki + conductivity_at(mi, tij);
+        }
+        if (tij != tj) {
+            aj = kj + conductivity_at(mj, tij);
+        }
     }
     return ai * aj / (ai + aj);
 }
