@@ -5,63 +5,9 @@ mod common;
 use ebweld::case;
 use ebweld::sim::Simulation;
 
-/// A tank of inner width `w` holding water `h` deep, a slab `3 dx` thick periodic in y.
+/// A tank of inner width `w` holding water `h` deep, 1.3 h tall.
 pub fn tank(dx: f64, w: f64, h: f64, end: f64, extra: &str) -> String {
-    let t = 3.0 * dx;
-    let y = 3.0 * dx;
-    let top = h * 1.3;
-    format!(
-        r#"
-title = "hydrostatic tank"
-[domain]
-min = [{mt}, 0.0, {mt}]
-max = [{wt}, {y}, {top}]
-periodic = ["y"]
-{water}
-[[body]]
-name = "water"
-min = [0.0, 0.0, 0.0]
-max = [{w}, {y}, {h}]
-material = "water"
-initial_temperature = 300.0
-
-[[body]]
-name = "floor"
-min = [{mt}, 0.0, {mt}]
-max = [{wt}, {y}, 0.0]
-material = "water"
-initial_temperature = 300.0
-rigid = true
-
-[[body]]
-name = "left wall"
-min = [{mt}, 0.0, 0.0]
-max = [0.0, {y}, {top}]
-material = "water"
-initial_temperature = 300.0
-rigid = true
-
-[[body]]
-name = "right wall"
-min = [{w}, 0.0, 0.0]
-max = [{wt}, {y}, {top}]
-material = "water"
-initial_temperature = 300.0
-rigid = true
-
-[physics]
-conduction = false
-flow = true
-
-[numerics]
-dx = {dx}
-end_time = {end}
-{extra}
-"#,
-        mt = -t,
-        wt = w + t,
-        water = common::water(),
-    )
+    ebweld::validation::tank::case_text("hydrostatic tank", dx, w, 1.3 * h, (w, h), end, extra)
 }
 
 /// Pressure at the floor in the middle of the tank: a line fitted to the particle pressures of

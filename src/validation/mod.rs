@@ -5,3 +5,4 @@ pub mod dambreak3d;
 pub mod erfc_bar;
 pub mod materials;
 pub mod special;
+pub mod tank;

@@ -74,8 +74,3 @@ molar_mass = 0.05
         tb = tm * 10.0
     )
 }
-
-/// The water-like TOML material of the flow validation cases.
-pub fn water() -> String {
-    ebweld::validation::materials::WATER.to_owned()
-}
