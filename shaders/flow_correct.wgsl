@@ -2,8 +2,8 @@
 // on periodic axes. The reference density moves towards the one the particle's temperature and
 // liquid fraction give, with the time constant flow.relax.x: a heat step may melt a particle
 // whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
-// a pressure jump of order B that throws melt out at the sound speed; spread over a heat step
-// it swells the melt. A particle that is not a number, or leaves the domain, stops the run; one
+// a pressure jump of order B that throws melt out at the sound speed; spread over 20 acoustic
+// times it swells the melt. A particle that is not a number, or leaves the domain, stops the run; one
 // that moved more than half the list's skin since the lists were built asks for a rebuild.
 #import index
 #import params

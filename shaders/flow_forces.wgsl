@@ -40,7 +40,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let pci = pc[i];
     let h = params.sph.x;
     let support = 2.0 * h;
-    let eps2 = flow.viscosity.z * h * h;
+    // The seed's mu_ij: h u.r / (r^2 + eps^2 h^2).
+    let eps2 = flow.viscosity.z * flow.viscosity.z * h * h;
     let pi_term = pci.x / (vi.w * vi.w);
     let r0 = flow.sound.w;
     var a = vec3<f32>(0.0);

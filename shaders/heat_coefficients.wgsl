@@ -21,6 +21,7 @@
 @group(0) @binding(7) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(8) var<storage, read> sim: SimState;
 @group(0) @binding(9) var<storage, read_write> system: array<vec4<f32>>;
+@group(0) @binding(10) var<storage, read> beam_share: array<f32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 @group(1) @binding(2) var<storage, read_write> coef: array<f32>;
 @group(1) @binding(3) var<storage, read> geo: array<f32>;
@@ -46,6 +47,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let ti = thermal[i];
     let mi = materials[material_of(inf)];
     let mass = pos[i].w;
+    let piece = conductivity_piece(mi, ti.x);
     var diag = mass * ti.y;
     var flux = 0.0;
     var g_fixed = 0.0;
@@ -63,7 +65,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         if (material_of(infj) != material_of(inf)) {
             mj = materials[material_of(infj)];
         }
-        let g = dt * geo[k] * pair_conductivity(mi, ti.x, ti.z, mj, tj.x, tj.z);
+        let g = dt * geo[k] * pair_conductivity(mi, ti.x, ti.z, piece, mj, tj.x, tj.z);
         if (has(infj, FIXED)) {
             g_fixed = g_fixed + g;
             gt_fixed = gt_fixed + g * tj.x;
@@ -75,9 +77,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         flux = flux + g * (tj.x - ti.x);
     }
     var q = 0.0;
-    let pi = pos[i];
-    if (sim.beam_mass > 0.0 && in_cone(pi.xyz, sim.beam_x)) {
-        q = sim.beam_power * mass / sim.beam_mass;
+    if (sim.beam_mass > 0.0) {
+        q = sim.beam_power * beam_share[i] / sim.beam_mass;
     }
     let h = enthalpy[i];
     let rhs = -mass * (h.x - h.y) + dt * q + flux;

@@ -45,7 +45,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         if (material_of(infj) != material_of(inf)) {
             mj = materials[material_of(infj)];
         }
-        let g = sim.dt_heat * geo[k] * pair_conductivity(mj, tj.x, tj.z, mi, ti.x, ti.z);
+        // As the free particle's own row has it (heat_coefficients.wgsl), piece and all.
+        let piece = conductivity_piece(mj, tj.x);
+        let g = sim.dt_heat * geo[k] * pair_conductivity(mj, tj.x, tj.z, piece, mi, ti.x, ti.z);
         e = e + g * (ti.x - (tj.x + x[j]));
     }
     exchange[i] = kahan_add(exchange[i], e);

@@ -1,7 +1,7 @@
 // End of a heat step: temperatures from the final enthalpies, peak enthalpy, the fusion-zone
 // flag, and evaporation. With vapour = "remove" a particle past the end of boiling leaves;
-// partials book its energy above the initial state (x) and its mass (y). w: hottest particle
-// that remains.
+// partials book its energy above the initial state (x), its mass (y) and count it (z).
+// w: hottest particle that remains.
 // The step's final H becomes the next step's starting value. Phases follow: molten particles
 // move, frozen ones stop.
 #import index
@@ -52,6 +52,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                         let mass = pos[i].w;
                         c.x = mass * (h - enthalpy0[i]);
                         c.y = mass;
+                        c.z = 1.0;
                     }
                 }
                 // Solid that melts starts to move; liquid that freezes stops where it is.

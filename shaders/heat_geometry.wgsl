@@ -4,6 +4,8 @@
 // A fixed-temperature neighbour's pair is scaled by |r| / (part of r outside the fixed body):
 // the boundary then sits at the body's face, not half a spacing inside it (exact for a
 // linear profile: the ghost value is extrapolated to the face).
+// FULL = false: only pairs with a particle where the melt moves are recomputed (see
+// heat_moments.wgsl); the rest keep their conductances.
 #import index
 #import cells
 #import chunk
@@ -19,6 +21,8 @@
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 @group(1) @binding(2) var<storage, read_write> geo: array<f32>;
+
+override FULL: bool = true;
 
 // Fraction of the segment from p (outside the box) to q (inside it) that lies outside.
 fn outside_fraction(p: vec3<f32>, q: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>) -> f32 {
@@ -49,9 +53,13 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let ai0 = corr[2u * i];
     let ai1 = corr[2u * i + 1u];
     let fixed_i = has(info[i], FIXED);
+    let changed_i = FULL || moved_near(info[i]);
     for (var k = a; k < b; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
+        if (!changed_i && !moved_near(info[j])) {
+            continue;
+        }
         let pj = pos[j];
         let shift = entry_shift(e);
         let qj = pj.xyz + shift;

@@ -5,6 +5,8 @@
 // equals the identity (F = W'/r). A is found from a 6x6 system of fourth moments; where that
 // system is singular (too few neighbours) A stays the identity, i.e. no correction.
 // corr[2i] = (Axx, Ayy, Azz, Axy), corr[2i+1] = (Axz, Ayz, 0, 0).
+// FULL = false: only where the melt moves (moving particles and the solids beside them) may a
+// neighbourhood have changed since the last pass; the rest keep their tensors.
 #import index
 #import cells
 #import chunk
@@ -18,6 +20,8 @@
 @group(0) @binding(5) var<storage, read_write> corr: array<vec4<f32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
+override FULL: bool = true;
+
 fn components(d: vec3<f32>) -> array<f32, 6> {
     return array<f32, 6>(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z);
 }
@@ -29,6 +33,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let i = chunk.first + t;
+    if (!FULL && !moved_near(info[i])) {
+        return;
+    }
     corr[2u * i] = vec4<f32>(1.0, 1.0, 1.0, 0.0);
     corr[2u * i + 1u] = vec4<f32>(0.0);
     if (has(info[i], REMOVED)) {

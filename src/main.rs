@@ -58,8 +58,39 @@ enum Command {
         /// Join the shard CSVs in these directories instead of running
         #[arg(long, num_args = 1..)]
         merge: Vec<String>,
+        /// Override a numeric case key for every point, KEY=VALUE (repeatable)
+        #[arg(long)]
+        set: Vec<String>,
         /// Directory for the map and the runs' outputs
         #[arg(long, default_value = "sweep")]
+        out: String,
+    },
+    /// Run a case at several particle spacings: every weld answer's order of convergence, its
+    /// extrapolation to dx -> 0 and the estimated error of the finest level
+    Converge {
+        /// The case file (not needed with --merge)
+        case: Option<String>,
+        /// Spacings: dx, dx/R, dx/R^2, ... (with --target-error: at most this many)
+        #[arg(long, default_value_t = 3)]
+        levels: usize,
+        /// Ratio R of one spacing to the next (2^(1/3): each level has twice the particles)
+        #[arg(long, default_value_t = 2f64.powf(1.0 / 3.0))]
+        ratio: f64,
+        /// Stop at the coarsest level whose estimated relative error of the penetration depth
+        /// is below this, and say which dx to use
+        #[arg(long)]
+        target_error: Option<f64>,
+        /// Override a numeric case key for every level, KEY=VALUE (repeatable)
+        #[arg(long)]
+        set: Vec<String>,
+        /// Run only the K-th of N parts of the levels (1-based)
+        #[arg(long)]
+        shard: Option<String>,
+        /// Join the studies in these directories instead of running
+        #[arg(long, num_args = 1..)]
+        merge: Vec<String>,
+        /// Directory for converge.json, .csv, .png and the levels' outputs
+        #[arg(long, default_value = "converge")]
         out: String,
     },
     /// Find the value of one key that gives a target penetration depth
@@ -77,6 +108,9 @@ enum Command {
         /// Most runs
         #[arg(long, default_value_t = 12)]
         max_runs: usize,
+        /// Override a numeric case key for every run, KEY=VALUE (repeatable)
+        #[arg(long)]
+        set: Vec<String>,
         #[arg(long, default_value = "tune")]
         out: String,
     },
@@ -124,18 +158,46 @@ fn run(cli: Cli) -> Result<(), Error> {
             vary,
             shard,
             merge,
+            set,
             out,
-        } => sweep(cli.adapter.as_deref(), case, vary, shard, merge, &out),
+        } => sweep(cli.adapter.as_deref(), case, vary, shard, merge, &set, &out),
+        Command::Converge {
+            case,
+            levels,
+            ratio,
+            target_error,
+            set,
+            shard,
+            merge,
+            out,
+        } => converge(
+            cli.adapter.as_deref(),
+            case,
+            ebweld::study::converge::Options {
+                levels,
+                ratio,
+                target_error,
+                sets: set,
+                shard: shard
+                    .as_deref()
+                    .map(ebweld::study::sweep::parse_shard)
+                    .transpose()?,
+            },
+            merge,
+            &out,
+        ),
         Command::Tune {
             case,
             target_depth,
             vary,
             tolerance,
             max_runs,
+            set,
             out,
         } => tune(
             cli.adapter.as_deref(),
             &case,
+            &set,
             target_depth,
             &vary,
             tolerance,
@@ -297,6 +359,7 @@ fn sweep(
     vary: Vec<String>,
     shard: Option<String>,
     merge: Vec<String>,
+    sets: &[String],
     out: &str,
 ) -> Result<(), Error> {
     use ebweld::study::sweep;
@@ -322,7 +385,7 @@ fn sweep(
         shard.map_or(String::new(), |(k, n)| format!(", shard {k} of {n}"))
     );
     let progress = |s: &str| eprintln!("{s}");
-    let path = sweep::sweep(&gpu, &case, &grid, shard, out, &progress)?;
+    let path = sweep::sweep(&gpu, &case, sets, &grid, shard, out, &progress)?;
     println!("map: {}", path.display());
     if shard.is_none_or(|(_, n)| n == 1) {
         println!("picture: {}", out.join("sweep.png").display());
@@ -330,9 +393,83 @@ fn sweep(
     Ok(())
 }
 
+fn converge(
+    adapter: Option<&str>,
+    case: Option<String>,
+    opts: ebweld::study::converge::Options,
+    merge: Vec<String>,
+    out: &str,
+) -> Result<(), Error> {
+    use ebweld::study::converge;
+    let out = std::path::Path::new(out);
+    let study = if !merge.is_empty() {
+        converge::merge(&merge, out)?
+    } else {
+        let case =
+            case.ok_or_else(|| Error::invalid("converge", "give a case file, or --merge DIR..."))?;
+        let gpu = Gpu::open(adapter)?;
+        eprintln!(
+            "convergence study of {case}: up to {} levels, spacing ratio {:.4}{}",
+            opts.levels,
+            opts.ratio,
+            opts.target_error
+                .map_or(String::new(), |e| format!(", target relative error {e}"))
+        );
+        let progress = |s: &str| eprintln!("{s}");
+        converge::converge(&gpu, &case, &opts, out, &progress)?
+    };
+    print!("{}", study.table());
+    if let Some(e) = study.extrapolated.get("penetration_depth_m") {
+        println!(
+            "penetration depth: {:.4} mm at the finest level, extrapolated {:.4} mm, estimated \
+             error of the finest level {:.4} mm ({:.2}%), observed order {}",
+            study
+                .levels
+                .last()
+                .map_or(f64::NAN, |l| l.answers["penetration_depth_m"])
+                * 1e3,
+            e.value * 1e3,
+            e.error * 1e3,
+            e.relative_error * 100.0,
+            e.order
+                .map_or("- (not monotone or two levels)".to_owned(), |p| format!(
+                    "{p:.2}"
+                ))
+        );
+        if !e.asymptotic {
+            println!(
+                "penetration depth: the levels are not in the asymptotic range (the changes do \
+                 not shrink as dx does): the extrapolation and its error are a rough bound; \
+                 refine further (more --levels)"
+            );
+        }
+    }
+    if let Some(target) = opts.target_error {
+        match study.recommended_dx_m {
+            Some(dx) => println!(
+                "target error {target}: met at dx = {:.4} mm; use that spacing",
+                dx * 1e3
+            ),
+            None => println!(
+                "target error {target}: not met within {} levels",
+                study.levels.len()
+            ),
+        }
+    }
+    println!(
+        "study: {}, {}, {}",
+        out.join("converge.json").display(),
+        out.join("converge.csv").display(),
+        out.join("converge.png").display()
+    );
+    Ok(())
+}
+
+#[allow(clippy::too_many_arguments)]
 fn tune(
     adapter: Option<&str>,
     case: &str,
+    sets: &[String],
     target: f64,
     vary: &str,
     tolerance: Option<f64>,
@@ -345,6 +482,7 @@ fn tune(
     let t = ebweld::study::tune::tune(
         &gpu,
         case,
+        sets,
         vary,
         target,
         tol,
@@ -397,14 +535,8 @@ fn run_case(
         }
     };
     for kv in set {
-        let (key, value) = kv
-            .split_once('=')
-            .ok_or_else(|| Error::invalid("--set", format!("{kv:?} is not KEY=VALUE")))?;
-        let value: f64 = value
-            .trim()
-            .parse()
-            .map_err(|_| Error::invalid("--set", format!("{value:?} in {kv:?} is not a number")))?;
-        text = ebweld::study::keys::set(&text, key.trim(), value)?;
+        let (key, value) = ebweld::study::keys::parse_set(kv)?;
+        text = ebweld::study::keys::set(&text, &key, value)?;
     }
     let c = case::from_str(&text, &file)?;
     let gpu = Gpu::open(adapter)?;

@@ -1,7 +1,8 @@
 //! Decision 9: heat may take a longer step than the flow. A small weld with a flowing melt pool,
-//! short heat steps (about 8 flow steps each) against the default ones (some 170): what the
-//! long steps cost, with the melt flowing and without it (the step length alone), and that the
-//! penetration does not change beyond one particle spacing.
+//! heat steps of 40 us (about two flow steps each) as the reference against the default ones,
+//! which `numerics.time_error` chooses: what the default steps cost, with the melt flowing and
+//! without it (the step length alone). The default must meet its tolerance, and the
+//! penetration must not change beyond one particle spacing.
 
 mod common;
 
@@ -40,8 +41,8 @@ expected_velocity = 0.5
 "#;
 
 /// Runs the weld to 0.04 s; `flow` on or off, a fixed heat step or the default.
-/// Returns the final snapshot and the fused count.
-fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::sim::Snapshot, u64) {
+/// Returns the final snapshot, the fused count and the run's mean time-error estimate.
+fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::sim::Snapshot, u64, f64) {
     let gpu = common::gpu();
     let mut text = WELD.to_owned();
     if !flow {
@@ -58,18 +59,23 @@ fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::sim::Snapshot, u64) {
     let start = std::time::Instant::now();
     sim.advance_to(&gpu, 0.04, None, &mut |_| {}).unwrap();
     let a = sim.audit(&gpu);
+    let te = sim.control.summary();
     println!(
-        "flow {flow}, heat step {}: {} heat steps, {} flow steps, {:.1} s wall; {} fused, \
-         peak {:.0} K, energy balance {:.1e}",
+        "flow {flow}, heat step {}: {} heat steps ({:.2e} to {:.2e} s), estimated time error \
+         {:.2e} per step (mean), {} flow steps, {:.1} s wall; {} fused, peak {:.0} K, energy \
+         balance {:.1e}",
         heat_dt.map_or("default".into(), |d| format!("{d} s")),
         sim.heat_steps,
+        te.dt_min_s,
+        te.dt_max_s,
+        te.mean,
         sim.flow_steps,
         start.elapsed().as_secs_f64(),
         a.fused_particles,
         a.peak_temperature,
         a.energy.balance_rel_error
     );
-    (sim.snapshot(&gpu), a.fused_particles)
+    (sim.snapshot(&gpu), a.fused_particles, te.mean)
 }
 
 /// Relative L2 difference of the temperature rise, outside the fusion zone of either run.
@@ -85,16 +91,20 @@ fn difference(a: &ebweld::sim::Snapshot, b: &ebweld::sim::Snapshot) -> f64 {
 }
 
 #[test]
-fn heat_steps_spanning_many_flow_steps_cost_little_beyond_their_length() {
-    // Short heat steps (0.16 ms, about 8 flow steps) against the default (about 4 ms, some 170
-    // flow steps), with the melt flowing and, for the step-length error alone, without.
-    let short = 1.6e-4;
-    let (flow_short, fused_short) = run(true, Some(short));
-    let (flow_long, fused_long) = run(true, None);
-    let (heat_short, _) = run(false, Some(short));
-    let (heat_long, _) = run(false, None);
-    let coupled = difference(&flow_short, &flow_long);
-    let alone = difference(&heat_short, &heat_long);
+fn default_heat_steps_meet_their_time_error_with_and_without_flow() {
+    // The reference: heat steps of 40 us, about two flow steps each.
+    let reference = 4.0e-5;
+    let tolerance = case::from_str(WELD, "weld.toml")
+        .unwrap()
+        .spec
+        .numerics
+        .time_error;
+    let (flow_ref, fused_ref, _) = run(true, Some(reference));
+    let (flow_default, fused_default, flow_estimate) = run(true, None);
+    let (heat_ref, _, _) = run(false, Some(reference));
+    let (heat_default, _, heat_estimate) = run(false, None);
+    let coupled = difference(&flow_ref, &flow_default);
+    let alone = difference(&heat_ref, &heat_default);
     // Penetration: the deepest particle that has been liquid, below the top face (z = 0).
     let depth = |s: &ebweld::sim::Snapshot| {
         (0..s.len())
@@ -102,17 +112,29 @@ fn heat_steps_spanning_many_flow_steps_cost_little_beyond_their_length() {
             .map(|i| -s.pos[i][2])
             .fold(0.0, f64::max)
     };
-    let (d_short, d_long) = (depth(&flow_short), depth(&flow_long));
+    let (d_ref, d_default) = (depth(&flow_ref), depth(&flow_default));
     println!(
-        "long heat steps against short ones, outside the fusion zone: {coupled:.2e} with the melt \
-         flowing, {alone:.2e} without flow (the step length alone); the multi-rate coupling adds \
-         {:.2e}; fused particles {fused_short} against {fused_long}; deepest fused particle \
-         {:.3} mm against {:.3} mm below the surface",
+        "default heat steps against the reference, outside the fusion zone: {coupled:.2e} with \
+         the melt flowing (estimated {flow_estimate:.2e}), {alone:.2e} without flow (estimated \
+         {heat_estimate:.2e}; the step length alone); tolerance {tolerance:.0e}; the multi-rate \
+         coupling adds {:.2e}; fused particles {fused_ref} against {fused_default}; deepest \
+         fused particle {:.3} mm against {:.3} mm below the surface",
         coupled - alone,
-        d_short * 1e3,
-        d_long * 1e3
+        d_ref * 1e3,
+        d_default * 1e3
     );
-    assert!(fused_short > 0);
+    assert!(fused_ref > 0);
+    assert!(
+        alone <= tolerance,
+        "without flow the default steps err by {alone:.2e}"
+    );
+    assert!(
+        coupled <= tolerance,
+        "with flow the default steps err by {coupled:.2e}"
+    );
     // The weld answer must not depend on it beyond the resolution: one particle spacing.
-    assert!((d_short - d_long).abs() <= 0.25e-3 * 1.001, "depths differ");
+    assert!(
+        (d_ref - d_default).abs() <= 0.25e-3 * 1.001,
+        "depths differ"
+    );
 }

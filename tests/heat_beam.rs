@@ -5,6 +5,7 @@ mod common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
+use ebweld::validation::cone;
 
 fn iron_block(power: f64, dx: f64, end: f64) -> String {
     format!(
@@ -31,6 +32,8 @@ start = [0.0005, 0.0]
 [numerics]
 dx = {dx}
 end_time = {end}
+# The energy balance holds whatever the step: a loose time error keeps these runs short.
+time_error = 0.05
 "#
     )
 }
@@ -210,6 +213,10 @@ start = [{x0}, 0.0]
 [numerics]
 dx = {dx}
 end_time = {t_end}
+# The plate's field against the exact one: a time error of 20% of a step's change keeps the
+# 17,000 particles' run short (the deviations printed include it: 0.95% to 0.71% at the
+# default 1%).
+time_error = 0.2
 
 {probes}
 "#,
@@ -259,5 +266,78 @@ end_time = {t_end}
             worst[1],
             peak[1]
         );
+    }
+}
+
+/// A block with a cone as narrow as 1.2 spacings, its axis between particle rows in y and off
+/// them in x: the power each particle receives against the exact share of its lattice cell of
+/// the continuum cone.
+#[test]
+fn deposited_power_per_particle_matches_the_exact_cone_integral() {
+    let gpu = common::gpu();
+    let dx = 2.5e-4;
+    let (radius, depth) = (1.2 * dx, 1.0e-3);
+    for (x_off, y_axis) in [(0.37 * dx, 0.0), (0.0, 0.5 * dx), (0.21 * dx, 0.13 * dx)] {
+        let start_x = 1.0e-3 + x_off;
+        let text = format!(
+            r#"
+[domain]
+min = [0.0, -0.001, -0.0015]
+max = [0.002, 0.001, 0.0]
+
+[[body]]
+name = "block"
+min = [0.0, -0.001, -0.0015]
+max = [0.002, 0.001, 0.0]
+material = "iron"
+initial_temperature = 300.0
+
+[beam]
+power = 100.0
+speed = 0.0
+spot_radius = {radius}
+depth = {depth}
+start = [{start_x}, {y_axis}]
+
+[numerics]
+dx = {dx}
+end_time = 1e-4
+heat_dt = 1e-4
+"#
+        );
+        let c = case::from_str(&text, "cone.toml").unwrap();
+        let rho = c.materials[0].solid_density;
+        let mut sim = Simulation::new(&gpu, c).unwrap();
+        sim.advance_to(&gpu, 1e-4, None, &mut |_| {}).unwrap();
+        let share = sim.beam_shares(&gpu);
+        let snap = sim.snapshot(&gpu);
+        let total: f64 = share.iter().sum();
+        let cone_mass = rho * std::f64::consts::PI * radius * radius * depth / 3.0;
+        // The exact share of each cell (edges dx, the block fills the lattice exactly).
+        let (mut l1, mut worst, mut inside) = (0.0f64, 0.0f64, 0);
+        for (p, &s) in snap.pos.iter().zip(&share) {
+            let c = [p[0] - start_x, p[1] - y_axis, p[2]];
+            let lo = c.map(|v| v - 0.5 * dx);
+            let hi = c.map(|v| v + 0.5 * dx);
+            let exact = cone::cone_box_volume(radius, depth, lo, hi)
+                / (radius * radius * std::f64::consts::PI * depth / 3.0);
+            // The power fraction the GPU gives particle i.
+            let got = s / total;
+            l1 += (got - exact).abs();
+            worst = worst.max((got - exact).abs());
+            inside += (exact > 0.0) as usize;
+        }
+        let mass_error = (total / cone_mass - 1.0).abs();
+        println!(
+            "axis offset ({:.2}, {:.2}) dx, cone radius 1.2 dx: {inside} cells touch the cone; \
+             power per particle against the exact cone integral: L1 {l1:.2e} of the power, \
+             worst particle {worst:.2e}; cone mass {:.3e} kg, exact {:.3e} kg ({mass_error:.1e})",
+            x_off / dx,
+            y_axis / dx,
+            total,
+            cone_mass
+        );
+        assert!(l1 < 2e-5, "power distribution off by {l1:.2e}");
+        assert!(mass_error < 1e-5, "cone mass off by {mass_error:.2e}");
     }
 }

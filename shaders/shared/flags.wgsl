@@ -19,3 +19,9 @@ fn material_of(info: u32) -> u32 {
 fn has(info: u32, flag: u32) -> bool {
     return (info & flag) != 0u;
 }
+
+// Moves with the melt or borders it: where positions and volumes change between neighbour
+// rebuilds.
+fn moved_near(info: u32) -> bool {
+    return (info & (MOBILE | NEAR_LIQUID)) != 0u;
+}

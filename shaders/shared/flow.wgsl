@@ -16,7 +16,7 @@ struct FlowParams {
     // w: ratio of specific heats of the vapour
     options: vec4<f32>,
     // x: time over which a particle's reference density follows a change of its thermal state
-    // (s): one heat step's worth of flow, so what a heat step melts swells over the next one
+    // (s): 20 acoustic times h / c0, whatever the heat step
     relax: vec4<f32>,
     // x: moving particles, y: solid particles next to them (the lengths of the index lists
     // the flow kernels run over)

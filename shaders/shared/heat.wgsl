@@ -1,5 +1,6 @@
 // Structures of the heat solver (Rust: heat::gpu_types). Importing this file binds the heat
 // parameters at group 0 binding 22 and the body boxes at 23.
+#import cone
 
 struct HeatParams {
     // x, y: beam axis at t = 0; z: surface the cone hangs from; w: absorption depth L (m).
@@ -11,14 +12,17 @@ struct HeatParams {
     beam_stop: vec4<f32>,
     // x: relative residual tolerance squared of the linear solve
     solver: vec4<f32>,
-    // x: iteration cap, y: vapour mode (0 remove, 1 gas), z: 1 if the heat step advances the clock
+    // x: iteration cap, y: vapour mode (0 remove, 1 gas), z: 1 if the heat step advances the clock,
+    // w: beam.void (0 share, 1 transmit)
     options: vec4<u32>,
 }
 
 // A body's box; min.w holds its fixed temperature (K), or a negative value if it has none.
+// spacing.xyz: the body's lattice spacing (m), the size of each of its particles' cells.
 struct BodyBox {
     min: vec4<f32>,
     max: vec4<f32>,
+    spacing: vec4<f32>,
 }
 
 // Simulation clock and energy ledger, on the GPU so no step needs a readback. Ledger entries
@@ -47,13 +51,18 @@ struct SimState {
     evaporated_mass: vec2<f32>,
     // the flow step the stability criteria allowed last, before any cut to land on a target (s)
     dt_allowed: f32,
-    _pad2: f32,
+    // particles evaporated (removed) so far
+    removed: u32,
     // flow: the clock stops at this time (s), flow steps taken, kinetic energy of the moving
     // particles (J) and their number, after the last flow step
     target_time: f32,
     flow_steps: u32,
     kinetic: f32,
     mobile: f32,
+    // the last heat step's estimated time error: the backward-Euler local error against the
+    // step's own enthalpy change (heat_error.wgsl), 0 when not known yet; that step's length (s)
+    time_error: f32,
+    dt_heat_prev: f32,
 }
 
 @group(0) @binding(22) var<uniform> heat: HeatParams;
@@ -71,17 +80,12 @@ fn beam_on_fraction(t: f32, dt: f32) -> f32 {
     return clamp((t_off - t) / dt, 0.0, 1.0);
 }
 
-// Whether a point lies in the cone whose axis passes through (xc, beam_origin.y).
-fn in_cone(p: vec3<f32>, xc: f32) -> bool {
-    let l = heat.beam_origin.w;
-    let z = p.z - heat.beam_origin.z;
-    if (z > 0.0 || z < -l) {
-        return false;
-    }
-    let r = heat.beam.y * (l + z) / l;
-    let dx = p.x - xc;
-    let dy = p.y - heat.beam_origin.y;
-    return dx * dx + dy * dy <= r * r;
+// The volume a particle's lattice cell (centre p, edges `cell`) shares with the cone whose
+// axis passes through (xc, beam_origin.y) (m^3).
+fn cone_share(p: vec3<f32>, cell: vec3<f32>, xc: f32) -> f32 {
+    let axis = vec3<f32>(xc, heat.beam_origin.y, heat.beam_origin.z);
+    let c = p - axis;
+    return cone_box_volume(heat.beam.y, heat.beam_origin.w, c - 0.5 * cell, c + 0.5 * cell);
 }
 
 // Start of the time interval a heat step covers: the step advances the clock itself (heat

@@ -121,33 +121,74 @@ fn conductivity_of(m: Material, h: f32) -> f32 {
     }
     if (h >= m.melt.z) {
         let f = (h - m.melt.z) / m.melt.w;
-        return mix(solid_props(m, m.melt.x).y, m.liquid.y, f);
+        return mix(conductivity_at(m, m.melt.x), m.liquid.y, f);
     }
-    return solid_props(m, solid_temperature(m, h)).y;
+    return conductivity_at(m, solid_temperature(m, h));
+}
+
+// A piece of the seed's chi(T), the material's conductivity by phase: linear in T on (lo, hi],
+// chi = k0 + slope (T - t0). A particle finds its own piece once; most of its pairs' mean
+// temperatures lie in it, and then chi(T_ij) needs no search of the table.
+struct ChiPiece {
+    lo: f32,
+    hi: f32,
+    t0: f32,
+    k0: f32,
+    slope: f32,
+}
+
+fn conductivity_piece(m: Material, t: f32) -> ChiPiece {
+    if (t > m.melt.y) {
+        return ChiPiece(m.melt.y, 3.4e38, m.melt.y, m.gas.y, 0.0);
+    }
+    if (t > m.melt.x) {
+        return ChiPiece(m.melt.x, m.melt.y, m.melt.x, m.liquid.y, 0.0);
+    }
+    let first = material_rows[m.table.x];
+    if (t <= first.x) {
+        return ChiPiece(-3.4e38, first.x, first.x, first.z, 0.0);
+    }
+    let n = m.table.y;
+    for (var k = 1u; k < n; k = k + 1u) {
+        let b = material_rows[m.table.x + k];
+        if (t <= b.x) {
+            let a = material_rows[m.table.x + k - 1u];
+            return ChiPiece(a.x, b.x, a.x, a.z, (b.z - a.z) / (b.x - a.x));
+        }
+    }
+    let last = material_rows[m.table.x + n - 1u];
+    return ChiPiece(last.x, m.melt.x, last.x, last.z, 0.0);
+}
+
+fn piece_value(p: ChiPiece, t: f32) -> f32 {
+    return p.k0 + p.slope * (t - p.t0);
+}
+
+// chi(T) of a material whose piece at some nearby temperature is p.
+fn conductivity_near(m: Material, p: ChiPiece, t: f32) -> f32 {
+    if (t > p.lo && t <= p.hi) {
+        return piece_value(p, t);
+    }
+    return piece_value(conductivity_piece(m, t), t);
 }
 
 // Conductivity of the material at temperature T (the seed's chi(T)), by phase.
 fn conductivity_at(m: Material, t: f32) -> f32 {
-    if (t > m.melt.y) {
-        return m.gas.y;
-    }
-    if (t > m.melt.x) {
-        return m.liquid.y;
-    }
-    return solid_props(m, t).y;
+    return piece_value(conductivity_piece(m, t), t);
 }
 
 // The seed's modified harmonic mean of two particles' conductivities, with T_ij their mean
 // temperature: a_i = chi_i(T_i) + chi_i(T_ij); chi_ij = a_i a_j / (a_i + a_j). Arguments: each
-// particle's material, temperature and own conductivity.
-// Two particles of one material (one property table) share chi(T_ij): one table lookup, not two.
-fn pair_conductivity(mi: Material, ti: f32, ki: f32, mj: Material, tj: f32, kj: f32) -> f32 {
+// particle's material, temperature and own conductivity, and the piece of chi that holds T_i.
+// Two particles of one material (one property table) share chi(T_ij): one evaluation, not two.
+fn pair_conductivity(mi: Material, ti: f32, ki: f32, pi: ChiPiece, mj: Material, tj: f32,
+                     kj: f32) -> f32 {
     let tij = 0.5 * (ti + tj);
     var ai = ki + ki;
     var aj = kj + kj;
     if (mi.table.x == mj.table.x) {
         if (tij != ti || tij != tj) {
-            let kij = conductivity_at(mi, tij);
+            let kij = conductivity_near(mi, pi, tij);
             if (tij != ti) {
                 ai = ki + kij;
             }
@@ -157,7 +198,7 @@ fn pair_conductivity(mi: Material, ti: f32, ki: f32, mj: Material, tj: f32, kj: 
         }
     } else {
         if (tij != ti) {
-            ai = ki + conductivity_at(mi, tij);
+            ai = ki + conductivity_near(mi, pi, tij);
         }
         if (tij != tj) {
             aj = kj + conductivity_at(mj, tij);
@@ -165,4 +206,3 @@ fn pair_conductivity(mi: Material, ti: f32, ki: f32, mj: Material, tj: f32, kj: 
     }
     return ai * aj / (ai + aj);
 }
-

@@ -137,6 +137,22 @@ pub struct Beam {
     /// z of the surface the cone hangs from (m); default: the top of the highest body
     #[serde(default)]
     pub surface_z: Option<f64>,
+    /// what the beam does where the metal in its cone has evaporated
+    #[serde(default = "default_void")]
+    pub void: BeamVoid,
+}
+
+/// Where metal in the cone has evaporated, its share of the power goes to the metal left in the
+/// cone (`share`) or passes through the void (`transmit`, booked as transmitted).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BeamVoid {
+    Share,
+    Transmit,
+}
+
+fn default_void() -> BeamVoid {
+    BeamVoid::Share
 }
 
 fn one() -> f64 {
@@ -222,9 +238,14 @@ pub struct Numerics {
     /// iteration cap of one linear heat solve
     #[serde(default = "default_max_iterations")]
     pub max_iterations: u32,
-    /// a fixed heat step (s); default from `diffusion_number` and `beam_step_fraction`
+    /// a fixed heat step (s); default: chosen by `time_error`, at most the limits of
+    /// `diffusion_number` and `beam_step_fraction`
     #[serde(default)]
     pub heat_dt: Option<f64>,
+    /// the relative error a heat step may add (its estimated local time error against the
+    /// enthalpy change it makes); the heat step follows it unless `heat_dt` fixes the step
+    #[serde(default = "default_time_error")]
+    pub time_error: f64,
     /// heat step limit as a multiple of dx^2 / (largest diffusivity)
     #[serde(default = "default_diffusion_number")]
     pub diffusion_number: f64,
@@ -256,6 +277,9 @@ fn default_diffusion_number() -> f64 {
 }
 fn default_beam_step_fraction() -> f64 {
     0.25
+}
+fn default_time_error() -> f64 {
+    0.01
 }
 fn default_passes() -> u32 {
     4
@@ -289,6 +313,25 @@ pub struct Flow {
     /// heat step limits of [numerics] apply as well
     #[serde(default)]
     pub heat_every: Option<u32>,
+    /// Monaghan's artificial viscosity (seed eq. 3): the linear coefficient alpha
+    #[serde(default = "default_alpha")]
+    pub alpha: f64,
+    /// its quadratic coefficient beta
+    #[serde(default = "default_beta")]
+    pub beta: f64,
+    /// eps of mu_ij = h u.r / (r^2 + eps^2 h^2), which keeps it finite at r = 0
+    #[serde(default = "default_eps")]
+    pub eps: f64,
+}
+
+fn default_alpha() -> f64 {
+    1.0
+}
+fn default_beta() -> f64 {
+    2.0
+}
+fn default_eps() -> f64 {
+    0.1
 }
 
 fn default_density() -> DensityMethod {
@@ -306,6 +349,9 @@ impl Default for Flow {
             sound_speed: None,
             skin: default_skin(),
             heat_every: None,
+            alpha: default_alpha(),
+            beta: default_beta(),
+            eps: default_eps(),
         }
     }
 }

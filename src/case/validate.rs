@@ -371,11 +371,20 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     c.positive("numerics.diffusion_number", n.diffusion_number);
     c.positive("numerics.beam_step_fraction", n.beam_step_fraction);
+    if c.positive("numerics.time_error", n.time_error) && n.time_error >= 1.0 {
+        c.fail(
+            "numerics.time_error",
+            format!("must be < 1 (a relative error), got {}", n.time_error),
+        );
+    }
     if n.nonlinear_passes == 0 {
         c.fail("numerics.nonlinear_passes", "must be >= 1, got 0");
     }
 
     let f = &spec.flow;
+    c.non_negative("flow.alpha", f.alpha);
+    c.non_negative("flow.beta", f.beta);
+    c.positive("flow.eps", f.eps);
     if let Some(v) = f.expected_velocity {
         c.positive("flow.expected_velocity", v);
     }

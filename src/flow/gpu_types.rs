@@ -15,10 +15,6 @@ pub struct FlowParams {
     pub counts: [u32; 4],
 }
 
-/// Monaghan's artificial viscosity as the seed gives it.
-pub const ALPHA: f64 = 1.0;
-pub const BETA: f64 = 2.0;
-pub const EPS: f64 = 0.1;
 /// Tait exponent of the liquid.
 pub const TAIT_GAMMA: f64 = 7.0;
 /// Ratio of specific heats of a monatomic vapour.
@@ -36,15 +32,12 @@ pub fn lennard_jones_strength(case: &Case) -> f64 {
     5.0 * estimate::expected_velocity(case).powi(2)
 }
 
-/// Time over which a moving particle's reference density follows its thermal state (s): the
-/// heat step, at least 20 acoustic steps.
+/// Time over which a moving particle's reference density follows its thermal state (s): 20
+/// acoustic times h / c0, so what a heat step melts swells without a pressure shock. It must not
+/// follow the heat step: tied to it, the melt's expansion (and with it the weld's temperatures,
+/// by 4% in the multi-rate study) changed with the step length; this way it converges with h.
 pub fn relax_time(case: &Case) -> f64 {
-    let acoustic = 20.0 * case.h / estimate::sound_speed(case);
-    if case.spec.physics.conduction {
-        estimate::heat_dt(case).max(acoustic)
-    } else {
-        acoustic
-    }
+    20.0 * case.h / estimate::sound_speed(case)
 }
 
 pub fn flow_params(case: &Case) -> FlowParams {
@@ -69,9 +62,9 @@ pub fn flow_params(case: &Case) -> FlowParams {
             case.spec.physics.ambient_pressure as f32,
         ],
         viscosity: [
-            ALPHA as f32,
-            BETA as f32,
-            EPS as f32,
+            case.spec.flow.alpha as f32,
+            case.spec.flow.beta as f32,
+            case.spec.flow.eps as f32,
             (0.5 * skin).powi(2) as f32,
         ],
         options: [

@@ -75,6 +75,8 @@ pub struct BodyBox {
     /// xyz (m, domain-relative), w: fixed temperature (K) or -1
     pub min: [f32; 4],
     pub max: [f32; 4],
+    /// xyz: lattice spacing (m), the edges of each particle's cell
+    pub spacing: [f32; 4],
 }
 
 #[repr(C)]
@@ -98,11 +100,13 @@ pub struct SimState {
     pub evaporated: [f32; 2],
     pub evaporated_mass: [f32; 2],
     pub dt_allowed: f32,
-    pub _pad2: f32,
+    pub removed: u32,
     pub target_time: f32,
     pub flow_steps: u32,
     pub kinetic: f32,
     pub mobile: f32,
+    pub time_error: f32,
+    pub dt_heat_prev: f32,
 }
 
 impl SimState {
@@ -150,7 +154,7 @@ mod tests {
             "HeatParams",
             [beam_origin, beam, beam_stop, solver, options]
         );
-        assert_wgsl_layout!(BodyBox, "heat_coefficients", "BodyBox", [min, max]);
+        assert_wgsl_layout!(BodyBox, "heat_coefficients", "BodyBox", [min, max, spacing]);
         assert_wgsl_layout!(
             SimState,
             "heat_ledger",
@@ -174,10 +178,13 @@ mod tests {
                 evaporated,
                 evaporated_mass,
                 dt_allowed,
+                removed,
                 target_time,
                 flow_steps,
                 kinetic,
-                mobile
+                mobile,
+                time_error,
+                dt_heat_prev
             ]
         );
         assert_wgsl_layout!(

@@ -4,6 +4,8 @@
 pub mod gpu_types;
 pub mod solver;
 pub mod state;
+pub mod step_control;
 
 pub use solver::{HeatSolver, StepStats};
 pub use state::ParticleState;
+pub use step_control::StepControl;

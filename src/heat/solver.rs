@@ -9,7 +9,7 @@
 
 use super::gpu_types::{self, BodyBox, HeatParams, SimState, Solver};
 use super::state::ParticleState;
-use crate::case::{spec::HeatSolver as Kind, spec::Vapour, Case};
+use crate::case::{spec::BeamVoid, spec::HeatSolver as Kind, spec::Vapour, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::neighbours::{list::PairBindings, Neighbours};
 use bytemuck::bytes_of;
@@ -30,15 +30,25 @@ pub struct StepStats {
     pub mismatch: f32,
     /// relative residual of the last linear solve
     pub residual: f32,
+    /// estimated relative time error of the step (0 when not known: the first step)
+    pub time_error: f32,
+    /// particles evaporated so far
+    pub removed: u32,
+    /// the step's length (s)
+    pub dt: f32,
 }
 
 struct Kernels {
     moments: Rc<Kernel>,
     geometry: Rc<Kernel>,
+    /// the same, only where the melt moves
+    moments_near_melt: Rc<Kernel>,
+    geometry_near_melt: Rc<Kernel>,
     state: Rc<Kernel>,
     coefficients: Rc<Kernel>,
-    beam_mass: Rc<Kernel>,
-    ledger: [Rc<Kernel>; 4],
+    beam_share: Rc<Kernel>,
+    ledger: [Rc<Kernel>; 5],
+    time_error: Rc<Kernel>,
     update: Rc<Kernel>,
     exchange: Rc<Kernel>,
     finish: Rc<Kernel>,
@@ -54,8 +64,9 @@ struct Kernels {
 
 struct Bound {
     state: Bindings,
-    beam_mass: Bindings,
-    ledger: [Bindings; 4],
+    beam_share: Bindings,
+    ledger: [Bindings; 5],
+    time_error: Bindings,
     update: Bindings,
     finish: Bindings,
     cg_init: Bindings,
@@ -66,6 +77,8 @@ struct Bound {
     jacobi_norm: Bindings,
     moments: PairBindings,
     geometry: PairBindings,
+    moments_near_melt: PairBindings,
+    geometry_near_melt: PairBindings,
     coefficients: PairBindings,
     spmv: PairBindings,
     jacobi_sweep: PairBindings,
@@ -93,6 +106,8 @@ pub struct HeatSolver {
     p: wgpu::Buffer,
     q: wgpu::Buffer,
     pub system: wgpu::Buffer,
+    /// the beam's share of each particle this step (kg; beam_share.wgsl)
+    pub beam_share: wgpu::Buffer,
     coef: wgpu::Buffer,
     /// geometric part of each pair's conductance (see heat_geometry.wgsl)
     geo: wgpu::Buffer,
@@ -100,6 +115,7 @@ pub struct HeatSolver {
     b: Option<Bound>,
     solver_staging: Staging,
     partial_staging: Staging,
+    sim_staging: Staging,
     last_iterations: u32,
 }
 
@@ -113,7 +129,7 @@ pub fn heat_params(case: &Case, owns_clock: bool) -> HeatParams {
             n.max_iterations,
             (case.spec.physics.vapour == Vapour::Gas) as u32,
             owns_clock as u32,
-            0,
+            case.beam().is_some_and(|b| b.void == BeamVoid::Transmit) as u32,
         ],
         beam_stop: [f32::MAX, f32::MAX, 0.0, 0.0],
         ..Default::default()
@@ -159,6 +175,12 @@ pub fn body_boxes(case: &Case) -> Vec<BodyBox> {
                     b.fixed_temperature.unwrap_or(-1.0) as f32,
                 ],
                 max: [hi[0], hi[1], hi[2], 0.0],
+                spacing: [
+                    b.spacing[0] as f32,
+                    b.spacing[1] as f32,
+                    b.spacing[2] as f32,
+                    0.0,
+                ],
             }
         })
         .collect()
@@ -173,10 +195,13 @@ impl HeatSolver {
         let k = Kernels {
             moments: gpu.kernel("heat_moments", &[]),
             geometry: gpu.kernel("heat_geometry", &[]),
+            moments_near_melt: gpu.kernel("heat_moments", &[("FULL", 0.0)]),
+            geometry_near_melt: gpu.kernel("heat_geometry", &[("FULL", 0.0)]),
             state: gpu.kernel("heat_state", &[]),
             coefficients: gpu.kernel("heat_coefficients", &[]),
-            beam_mass: gpu.kernel("beam_mass", &[]),
-            ledger: [0.0, 1.0, 2.0, 3.0].map(|m| gpu.kernel("heat_ledger", &[("MODE", m)])),
+            beam_share: gpu.kernel("beam_share", &[]),
+            ledger: [0.0, 1.0, 2.0, 3.0, 4.0].map(|m| gpu.kernel("heat_ledger", &[("MODE", m)])),
+            time_error: gpu.kernel("heat_error", &[]),
             update: gpu.kernel("heat_update", &[]),
             exchange: gpu.kernel("heat_exchange", &[]),
             finish: gpu.kernel("heat_finish", &[]),
@@ -209,12 +234,14 @@ impl HeatSolver {
             p: vec("cg p"),
             q: vec("cg q"),
             system: buffer::storage_zeroed(gpu, "heat system", n as u64 * 16),
+            beam_share: vec("beam share"),
             coef: buffer::storage_zeroed(gpu, "heat coef", 4),
             geo: buffer::storage_zeroed(gpu, "heat geo", 4),
             k,
             b: None,
             solver_staging: Staging::new(gpu, std::mem::size_of::<Solver>() as u64),
             partial_staging: Staging::new(gpu, n_partials as u64 * 16),
+            sim_staging: Staging::new(gpu, std::mem::size_of::<SimState>() as u64),
             last_iterations: BATCH,
         }
     }
@@ -237,6 +264,7 @@ impl HeatSolver {
             ("solver", (&self.solver).into()),
             ("partials", (&self.partials).into()),
             ("system", (&self.system).into()),
+            ("beam_share", (&self.beam_share).into()),
             ("x", (&self.x).into()),
             ("r", (&self.r).into()),
             ("z", (&self.z).into()),
@@ -252,6 +280,7 @@ impl HeatSolver {
             ("peak", (&st.peak).into()),
             ("corr", (&st.corr).into()),
             ("exchange", (&st.exchange).into()),
+            ("dh_prev", (&st.dh_prev).into()),
         ]
     }
 
@@ -273,13 +302,15 @@ impl HeatSolver {
         let per_pair = [("coef", &self.coef, 4u64), ("geo", &self.geo, 4u64)];
         let b = Bound {
             state: one(&k.state),
-            beam_mass: one(&k.beam_mass),
+            beam_share: one(&k.beam_share),
             ledger: [
                 one(&k.ledger[0]),
                 one(&k.ledger[1]),
                 one(&k.ledger[2]),
                 one(&k.ledger[3]),
+                one(&k.ledger[4]),
             ],
+            time_error: one(&k.time_error),
             update: one(&k.update),
             finish: one(&k.finish),
             cg_init: one(&k.cg_init),
@@ -295,6 +326,13 @@ impl HeatSolver {
             jacobi_norm: one(&k.jacobi_norm),
             moments: nb.list.bind_pairs(gpu, &k.moments, &pool),
             geometry: nb.list.bind_pairs_with(gpu, &k.geometry, &pool, &per_pair),
+            moments_near_melt: nb.list.bind_pairs(gpu, &k.moments_near_melt, &pool),
+            geometry_near_melt: nb.list.bind_pairs_with(
+                gpu,
+                &k.geometry_near_melt,
+                &pool,
+                &per_pair,
+            ),
             coefficients: nb
                 .list
                 .bind_pairs_with(gpu, &k.coefficients, &pool, &per_pair),
@@ -307,20 +345,33 @@ impl HeatSolver {
         self.b = Some(b);
     }
 
-    /// Computes the free-surface correction and the pairs' geometric conductances; needed
-    /// whenever particles moved or the neighbour list was rebuilt.
+    /// Computes the free-surface correction and the pairs' geometric conductances: everywhere
+    /// (`full`: at the start, after a neighbour rebuild or when particles left), or only where
+    /// the melt moves (after flow steps).
     pub fn prepare(
         &mut self,
         gpu: &Gpu,
         st: &ParticleState,
         nb: &Neighbours,
+        full: bool,
         timer: Option<&Timer>,
     ) {
+        let stale = self
+            .b
+            .as_ref()
+            .is_none_or(|b| b.coefficients.is_stale(&nb.list));
         self.refresh(gpu, st, nb);
         let b = self.b.as_ref().unwrap();
         let mut rec = Recorder::new(gpu, timer);
-        b.moments.record(&mut rec, &self.k.moments);
-        b.geometry.record(&mut rec, &self.k.geometry);
+        if full || stale {
+            b.moments.record(&mut rec, &self.k.moments);
+            b.geometry.record(&mut rec, &self.k.geometry);
+        } else {
+            b.moments_near_melt
+                .record(&mut rec, &self.k.moments_near_melt);
+            b.geometry_near_melt
+                .record(&mut rec, &self.k.geometry_near_melt);
+        }
         rec.submit();
     }
 
@@ -385,7 +436,7 @@ impl HeatSolver {
             if !self.owns_clock {
                 rec.dispatch_groups(&self.k.ledger[3], &b.ledger[3], (1, 1, 1));
             }
-            rec.dispatch_reduce(&self.k.beam_mass, &b.beam_mass, self.n);
+            rec.dispatch_reduce(&self.k.beam_share, &b.beam_share, self.n);
             rec.dispatch_groups(&self.k.ledger[0], &b.ledger[0], (1, 1, 1));
         }
         for pass in 0..self.max_passes {
@@ -414,9 +465,17 @@ impl HeatSolver {
             }
         }
         let b = self.b.as_ref().unwrap();
+        rec.dispatch_reduce(&self.k.time_error, &b.time_error, self.n);
+        rec.dispatch_groups(&self.k.ledger[4], &b.ledger[4], (1, 1, 1));
         rec.dispatch_reduce(&self.k.finish, &b.finish, self.n);
         rec.dispatch_groups(&self.k.ledger[2], &b.ledger[2], (1, 1, 1));
+        let bytes = std::mem::size_of::<SimState>() as u64;
+        rec.copy(&self.sim, self.sim_staging.buffer(), bytes);
         rec.submit();
+        let s: SimState = self.sim_staging.read::<SimState>(gpu, bytes)[0];
+        stats.time_error = s.time_error;
+        stats.removed = s.removed;
+        stats.dt = s.dt_heat_prev;
         stats
     }
 
@@ -438,7 +497,7 @@ impl HeatSolver {
         let b = self.b.as_ref().unwrap();
         let k = &self.k;
         let mut rec = Recorder::new(gpu, None);
-        rec.dispatch_reduce(&k.beam_mass, &b.beam_mass, self.n);
+        rec.dispatch_reduce(&k.beam_share, &b.beam_share, self.n);
         rec.dispatch_groups(&k.ledger[0], &b.ledger[0], (1, 1, 1));
         rec.dispatch(&k.state, &b.state, self.n);
         b.coefficients.record(&mut rec, &k.coefficients);

@@ -26,6 +26,8 @@ pub struct ParticleState {
     pub id: wgpu::Buffer,
     /// the liquid's reference density (kg/m^3), following its thermal state (flow_eos.wgsl)
     pub rho_ref: wgpu::Buffer,
+    /// enthalpy change of the last heat step (J/kg), for its successor's time-error estimate
+    pub dh_prev: wgpu::Buffer,
     /// free-surface correction tensors, two vec4 per particle (not kept in cell order:
     /// recomputed after every sort)
     pub corr: wgpu::Buffer,
@@ -76,6 +78,7 @@ impl ParticleState {
             exchange: buffer::storage_zeroed(gpu, "exchange", n as u64 * 8),
             id: buffer::storage_init(gpu, "id", &ids),
             rho_ref: buffer::storage_init(gpu, "rho_ref", &rho_ref),
+            dh_prev: buffer::storage_zeroed(gpu, "dh_prev", n as u64 * 4),
             corr: buffer::storage_zeroed(gpu, "corr", n as u64 * 32),
         }
     }
@@ -92,6 +95,7 @@ impl ParticleState {
             (&self.peak, 1),
             (&self.exchange, 2),
             (&self.rho_ref, 1),
+            (&self.dh_prev, 1),
             (&self.id, 1),
         ]
     }

@@ -30,6 +30,19 @@ impl Canvas {
         }
     }
 
+    /// Two canvases next to each other on one (the taller one's height, white below the other).
+    pub fn side_by_side(a: &Canvas, b: &Canvas) -> Canvas {
+        let mut c = Canvas::new(a.width + b.width, a.height.max(b.height), WHITE);
+        for (x0, src) in [(0, a), (a.width, b)] {
+            for y in 0..src.height {
+                for x in 0..src.width {
+                    c.set((x0 + x) as i64, y as i64, src.get(x, y));
+                }
+            }
+        }
+        c
+    }
+
     pub fn get(&self, x: u32, y: u32) -> Rgb {
         self.pixels[(y * self.width + x) as usize]
     }

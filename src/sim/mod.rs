@@ -8,15 +8,25 @@ pub mod summary;
 
 use crate::case::Case;
 use crate::error::{Error, Result};
-use crate::estimate;
 use crate::flow::{BatchEnd, FlowFault, FlowSolver};
 use crate::gpu::{buffer, Gpu, Kernel, Recorder, Res, Timer};
-use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState, StepStats};
+use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState, StepControl, StepStats};
 use crate::neighbours::{Grid, Neighbours};
 use crate::particles;
 pub use probes::Probes;
 pub use snapshot::Snapshot;
 use std::rc::Rc;
+
+/// What changed since the heat solver's geometry (surface correction, pair conductances) was
+/// computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Geometry {
+    Current,
+    /// the melt moved: only where it moves
+    MeltMoved,
+    /// the sort or the particle set changed: everywhere
+    Stale,
+}
 
 /// Energy bookkeeping at one moment (J, kg).
 #[derive(Debug, Clone, Copy, Default, serde::Serialize)]
@@ -70,8 +80,14 @@ pub struct Simulation {
     pub rebuilds: u64,
     /// simulated time of the last heat step (s)
     last_heat: f64,
-    /// particles moved since the heat geometry was computed
-    heat_geometry_stale: bool,
+    /// what changed since the heat geometry was computed
+    heat_geometry: Geometry,
+    /// the heat step's length, by its time error
+    pub control: StepControl,
+    /// particles evaporated by the end of the last heat step
+    removed: u32,
+    /// the last heat step removed particles
+    removed_before_step: bool,
 }
 
 impl Simulation {
@@ -92,7 +108,7 @@ impl Simulation {
         nb.rebuild(gpu, None);
         let mut heat = HeatSolver::new(gpu, &case, n, !flows);
         if case.spec.physics.conduction {
-            heat.prepare(gpu, &state, &nb, None);
+            heat.prepare(gpu, &state, &nb, true, None);
         }
         let flow = flows.then(|| {
             let mut f = FlowSolver::new(gpu, &case, n);
@@ -106,6 +122,7 @@ impl Simulation {
         let audit = gpu.kernel("audit", &[]);
         let audit_b = audit.bind(gpu, &pool);
         let sampler = crate::output::slices::Sampler::new(gpu, case.domain_min);
+        let case_ref = case.clone();
         let mut sim = Simulation {
             case,
             state,
@@ -126,7 +143,10 @@ impl Simulation {
             flow_steps: 0,
             rebuilds: 0,
             last_heat: 0.0,
-            heat_geometry_stale: false,
+            heat_geometry: Geometry::Current,
+            control: StepControl::new(&case_ref),
+            removed: 0,
+            removed_before_step: false,
         };
         sim.sample_probes(gpu);
         Ok(sim)
@@ -136,9 +156,9 @@ impl Simulation {
         self.state.n
     }
 
-    /// The heat step this case takes (s).
+    /// The heat step to take next (s).
     pub fn heat_dt(&self) -> f64 {
-        estimate::heat_dt(&self.case)
+        self.control.next()
     }
 
     /// One heat step of length dt (heat-only runs).
@@ -153,11 +173,26 @@ impl Simulation {
     }
 
     fn heat_step(&mut self, gpu: &Gpu, timer: Option<&Timer>) -> Result<StepStats> {
-        if self.heat_geometry_stale {
-            self.heat.prepare(gpu, &self.state, &self.nb, timer);
-            self.heat_geometry_stale = false;
+        if self.heat_geometry != Geometry::Current {
+            let full = self.heat_geometry == Geometry::Stale;
+            self.heat.prepare(gpu, &self.state, &self.nb, full, timer);
+            self.heat_geometry = Geometry::Current;
         }
         let s = self.heat.step(gpu, &self.state, &self.nb, timer);
+        // Right after metal boiled off, the conduction around the new hole starts afresh: the
+        // step's change differs from the last one's by an event, not by the step's error.
+        let estimate = if self.removed_before_step {
+            None
+        } else {
+            Some(s.time_error as f64)
+        };
+        self.control.taken(s.dt as f64, estimate);
+        // Evaporated particles leave holes: the free-surface correction must see them.
+        self.removed_before_step = s.removed != self.removed;
+        if self.removed_before_step {
+            self.removed = s.removed;
+            self.heat_geometry = Geometry::Stale;
+        }
         self.heat_steps += 1;
         self.iterations_total += s.iterations as u64;
         self.iterations_max = self.iterations_max.max(s.iterations);
@@ -183,8 +218,8 @@ impl Simulation {
         if self.flow.is_some() {
             return self.advance_flow(gpu, t_end, timer, each);
         }
-        let dt = self.heat_dt();
         while self.time < t_end * (1.0 - 1e-12) - 1e-15 {
+            let dt = self.heat_dt();
             let left = t_end - self.time;
             // Split what is left evenly rather than leave a sliver of a step.
             let k = (left / dt * (1.0 - 1e-9)).ceil().max(1.0);
@@ -204,11 +239,10 @@ impl Simulation {
         each: &mut dyn FnMut(&Simulation),
     ) -> Result<()> {
         let conduction = self.case.spec.physics.conduction;
-        let heat_dt = self.heat_dt();
         let every = self.case.spec.flow.heat_every.unwrap_or(u32::MAX);
         while self.time < t_end * (1.0 - 1e-9) {
             let target = if conduction {
-                t_end.min(self.last_heat + heat_dt)
+                t_end.min(self.last_heat + self.heat_dt())
             } else {
                 t_end
             };
@@ -241,8 +275,10 @@ impl Simulation {
                     self.rebuilds += 1;
                     let flow = self.flow.as_mut().unwrap();
                     flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
+                    self.heat_geometry = Geometry::Stale;
+                } else if self.heat_geometry == Geometry::Current {
+                    self.heat_geometry = Geometry::MeltMoved;
                 }
-                self.heat_geometry_stale = true;
                 if end == BatchEnd::Target || since_heat >= every {
                     break;
                 }
@@ -388,6 +424,19 @@ impl Simulation {
     ) -> Vec<[f32; 4]> {
         let pool = pool(&self.state, &self.nb, &self.heat);
         self.sampler.sample(gpu, &pool, plane, w, h)
+    }
+
+    /// The beam's share of every particle at the last heat step (kg of its cell inside the
+    /// cone), in the input order.
+    pub fn beam_shares(&self, gpu: &Gpu) -> Vec<f64> {
+        let n = self.state.n as u64;
+        let id: Vec<u32> = buffer::read(gpu, &self.state.id, 0, n);
+        let share: Vec<f32> = buffer::read(gpu, &self.heat.beam_share, 0, n);
+        let mut out = vec![0.0; n as usize];
+        for (slot, &i) in id.iter().enumerate() {
+            out[i as usize] = share[slot] as f64;
+        }
+        out
     }
 
     /// Where the beam's axis is now (m), and where it started.

@@ -194,7 +194,6 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
         rows: Vec::new(),
     };
     let pb = progress_bar(opts.quiet, end);
-    let dt = sim.heat_dt();
     let mut next = interval.min(end);
     out.frame(gpu, &mut sim, &opts.out)?;
     let timer_ref = opts.profile.then_some(&timer);
@@ -268,7 +267,9 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
             solver: format!("{:?}", sim.case.spec.numerics.heat_solver).to_lowercase(),
             iterations_total: sim.iterations_total,
             iterations_max: sim.iterations_max,
-            dt,
+            steps: sim.heat_steps,
+            dt: sim.time / sim.heat_steps.max(1) as f64,
+            time_error: sim.control.summary(),
         },
         flow: sim.flow.as_ref().map(|_| FlowSummary {
             sound_speed: crate::estimate::sound_speed(&sim.case),
@@ -346,6 +347,18 @@ pub fn report(s: &Summary, out: &Path) -> String {
     r += &format!(
         "heat solver ({}): {} iterations in all, at most {} in a step\n",
         s.heat.solver, s.heat.iterations_total, s.heat.iterations_max
+    );
+    let te = &s.heat.time_error;
+    r += &format!(
+        "heat steps: {} of {:.3e} to {:.3e} s; time error per step {:.2e} mean, {:.2e} at most{}\n",
+        s.heat.steps,
+        te.dt_min_s,
+        te.dt_max_s,
+        te.mean,
+        te.max,
+        te.target.map_or(" (fixed step)".to_owned(), |t| format!(
+            " (tolerance {t:.0e})"
+        ))
     );
     if let Some(f) = &s.flow {
         r += &format!(

@@ -36,9 +36,13 @@ pub struct HeatSummary {
     pub iterations_total: u64,
     /// most iterations one step took (all its nonlinear passes)
     pub iterations_max: u32,
-    /// heat step (s)
+    /// heat steps taken
+    pub steps: u64,
+    /// mean heat step (s)
     #[serde(rename = "dt_s")]
     pub dt: f64,
+    /// the time error: its tolerance, the steps' estimates and the range of steps
+    pub time_error: crate::heat::step_control::TimeErrorSummary,
 }
 
 #[derive(Debug, Clone, Serialize)]

@@ -109,6 +109,18 @@ pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
     }
 }
 
+/// Parses "KEY=VALUE" (`--set`) into the key and its number.
+pub fn parse_set(kv: &str) -> Result<(String, f64)> {
+    let (key, value) = kv
+        .split_once('=')
+        .ok_or_else(|| Error::invalid("--set", format!("{kv:?} is not KEY=VALUE")))?;
+    let value: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| Error::invalid("--set", format!("{value:?} in {kv:?} is not a number")))?;
+    Ok((key.trim().to_owned(), value))
+}
+
 /// Parses "key=lo:hi:n" (sweep) or "key=lo:hi" (tune) into (key, lo, hi, n).
 pub fn parse_vary(spec: &str, with_count: bool) -> Result<(String, f64, f64, usize)> {
     let bad = |why: &str| Error::invalid("--vary", format!("{spec:?}: {why}"));

@@ -1,5 +1,6 @@
 //! Studies over a case: process maps (`sweep`) and regime tuning (`tune`).
 
+pub mod converge;
 pub mod heatmap;
 pub mod keys;
 pub mod sweep;
@@ -11,6 +12,19 @@ use crate::sim::run::{run, RunOptions};
 use crate::weld::WeldAnswers;
 use std::path::Path;
 
+/// The text of a case file with `sets` ("KEY=VALUE", as `--set` gives them) applied.
+pub fn case_text(path: &str, sets: &[String]) -> Result<String> {
+    let mut text = std::fs::read_to_string(path).map_err(|e| crate::Error::Io {
+        path: path.to_owned(),
+        source: e,
+    })?;
+    for kv in sets {
+        let (k, v) = keys::parse_set(kv)?;
+        text = keys::set(&text, &k, v)?;
+    }
+    Ok(text)
+}
+
 /// The answers of one run of a case with some keys set.
 #[derive(Debug, Clone)]
 pub struct Point {
@@ -18,6 +32,7 @@ pub struct Point {
     pub weld: WeldAnswers,
     pub peak_temperature: f64,
     pub wall_s: f64,
+    pub particles: u64,
 }
 
 /// Runs `text` with `keys` set to `values`, writing its outputs (no pictures) under `out`.
@@ -56,5 +71,6 @@ pub fn run_point(
         weld,
         peak_temperature: s.peak_temperature,
         wall_s: s.wall_time,
+        particles: s.particles as u64,
     })
 }

@@ -110,15 +110,17 @@ fn io(path: &Path, e: std::io::Error) -> Error {
 }
 
 /// Runs the points of `shard` (all when None) and writes the CSV (and, unsharded, the map).
+#[allow(clippy::too_many_arguments)]
 pub fn sweep(
     gpu: &Gpu,
     case_path: &str,
+    sets: &[String],
     grid: &Grid,
     shard: Option<(usize, usize)>,
     out: &Path,
     progress: &dyn Fn(&str),
 ) -> Result<PathBuf> {
-    let text = std::fs::read_to_string(case_path).map_err(|e| io(Path::new(case_path), e))?;
+    let text = super::case_text(case_path, sets)?;
     // Fail on a bad key before the first run, not in the middle.
     let mut t = text.clone();
     for (k, v) in grid.keys.iter().zip(grid.point(0)) {

@@ -19,6 +19,7 @@ pub struct Tuned {
 pub fn tune(
     gpu: &Gpu,
     case_path: &str,
+    sets: &[String],
     vary: &str,
     target: f64,
     tolerance: f64,
@@ -39,10 +40,7 @@ pub fn tune(
         ));
     }
     let (key, lo, hi, _) = keys::parse_vary(vary, false)?;
-    let text = std::fs::read_to_string(case_path).map_err(|e| Error::Io {
-        path: case_path.to_owned(),
-        source: e,
-    })?;
+    let text = super::case_text(case_path, sets)?;
     let keys = vec![key.clone()];
     let mut runs: Vec<Point> = Vec::new();
     let eval = |v: f64, runs: &mut Vec<Point>| -> Result<f64> {

@@ -18,7 +18,8 @@ pub fn end_time() -> f64 {
 }
 
 /// Case text: `per_length` particles per diffusion length, periodic or free side faces, the
-/// solver ("cg" or "jacobi"), the step as a diffusion number dt alpha / dx^2.
+/// solver ("cg" or "jacobi"), the step as a diffusion number dt alpha / dx^2 (a fixed step, so
+/// that the spatial order is measured with the time error following dx^2).
 pub fn case_text(per_length: u32, periodic: bool, solver: &str, diffusion_number: f64) -> String {
     let dx = DIFFUSION_LENGTH / per_length as f64;
     // erfc(x / 2) at x = 6 diffusion lengths is 2e-5: the adiabatic far end is as good as an
@@ -59,9 +60,10 @@ dx = {dx}
 end_time = {t_end}
 heat_solver = "{solver}"
 tolerance = 1e-6
-diffusion_number = {diffusion_number}
+heat_dt = {dt}
 "#,
         xmin = -wall,
+        dt = diffusion_number * dx * dx / ALPHA,
         t_end = end_time(),
         material = super::materials::constant_steel("bar"),
     )

@@ -1,5 +1,6 @@
 //! Validation cases with analytic references, shared by the tests and the benchmark.
 
+pub mod cone;
 pub mod dambreak;
 pub mod dambreak3d;
 pub mod erfc_bar;

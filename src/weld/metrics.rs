@@ -1,11 +1,12 @@
 //! The weld answers from a snapshot of the particles: penetration depth, width, fused area,
 //! whether the joint gap closed, what evaporated. Computed at outputs only.
 //!
-//! Particles stand for cells of the lattice they were filled on. The fusion boundary is placed
-//! between the last fused particle and the next unfused one by linear interpolation of the peak
-//! enthalpy, whose fused threshold is half the latent heat of melting (the liquid fraction at
-//! which a particle counts as molten).
+//! The fusion zone is where the peak enthalpy passed half the latent heat of melting (the liquid
+//! fraction at which a particle counts as molten). Depth, width and fused area come from that
+//! field interpolated between the particles (weld::fusion); the gap's state from the particles
+//! in and beside it.
 
+use super::fusion::{extent, fused_area, fused_extent, top_surface, FusionField};
 use crate::case::Case;
 use crate::sim::Snapshot;
 use serde::Serialize;
@@ -127,88 +128,9 @@ pub fn thickness(case: &Case) -> f64 {
         .map_or(0.0, |b| top - b.min[2])
 }
 
-struct Fusion<'a> {
-    s: &'a Snapshot,
-    /// peak enthalpy minus the fused threshold, per particle
-    phi: Vec<f64>,
-    /// particles by lattice cell of one spacing, for neighbour lookups
-    cells: std::collections::HashMap<[i64; 3], Vec<usize>>,
-    dx: f64,
-}
-
-impl<'a> Fusion<'a> {
-    fn new(s: &'a Snapshot, case: &Case) -> Fusion<'a> {
-        let phi = (0..s.len())
-            .map(|i| {
-                let m = &case.materials[s.material(i)];
-                s.peak_enthalpy[i] - (m.h_melt_start() + 0.5 * m.latent_heat_fusion)
-            })
-            .collect();
-        let dx = case.dx();
-        let mut cells: std::collections::HashMap<[i64; 3], Vec<usize>> = Default::default();
-        for i in 0..s.len() {
-            if !s.removed(i) {
-                cells.entry(Self::key(s.pos[i], dx)).or_default().push(i);
-            }
-        }
-        Fusion { s, phi, cells, dx }
-    }
-
-    fn key(p: [f64; 3], dx: f64) -> [i64; 3] {
-        [0, 1, 2].map(|a| (p[a] / dx).floor() as i64)
-    }
-
-    fn fused(&self, i: usize) -> bool {
-        self.s.fused(i) && !self.s.removed(i)
-    }
-
-    /// Position along one axis of the boundary between fused particle i and unfused j.
-    fn boundary(&self, i: usize, j: usize, axis: usize) -> f64 {
-        let (a, b) = (self.phi[i].max(0.0), self.phi[j].min(0.0));
-        let t = if a - b > 0.0 { a / (a - b) } else { 0.5 };
-        let (xi, xj) = (self.s.pos[i][axis], self.s.pos[j][axis]);
-        xi + t.clamp(0.0, 1.0) * (xj - xi)
-    }
-
-    /// The unfused particle nearest to i along `axis` in direction `dir`, within `lateral` of i
-    /// on the other axes and `reach` along the axis (both at most two spacings).
-    fn next_unfused(
-        &self,
-        i: usize,
-        axis: usize,
-        dir: f64,
-        lateral: f64,
-        reach: f64,
-    ) -> Option<usize> {
-        let p = self.s.pos[i];
-        let c = Self::key(p, self.dx);
-        let mut best: Option<(f64, usize)> = None;
-        for a in -2..=2i64 {
-            for b in -2..=2i64 {
-                for d in -2..=2i64 {
-                    let Some(list) = self.cells.get(&[c[0] + a, c[1] + b, c[2] + d]) else {
-                        continue;
-                    };
-                    for &j in list {
-                        if self.fused(j) {
-                            continue;
-                        }
-                        let q = self.s.pos[j];
-                        let along = (q[axis] - p[axis]) * dir;
-                        let near = (0..3).all(|k| k == axis || (q[k] - p[k]).abs() < lateral);
-                        if along > 0.0
-                            && along < reach
-                            && near
-                            && best.is_none_or(|(x, _)| along < x)
-                        {
-                            best = Some((along, j));
-                        }
-                    }
-                }
-            }
-        }
-        best.map(|b| b.1)
-    }
+/// Has been liquid and is still present.
+fn fused_now(s: &Snapshot, i: usize) -> bool {
+    s.fused(i) && !s.removed(i)
 }
 
 /// Computes the answers at the current state.
@@ -219,75 +141,61 @@ pub fn measure(
     evaporated_kg: f64,
     transmitted_j: f64,
 ) -> WeldAnswers {
-    let f = Fusion::new(s, case);
     let dx = case.dx();
     let top = surface(case);
     let thickness = thickness(case);
-    let fused: Vec<usize> = (0..s.len()).filter(|&i| f.fused(i)).collect();
+    let fused: Vec<usize> = (0..s.len()).filter(|&i| fused_now(s, i)).collect();
     let mut a = WeldAnswers {
         thickness_m: thickness,
         evaporated_mass_kg: evaporated_kg,
         transmitted_j,
         ..Default::default()
     };
-    // Depth: the deepest fused particle, refined towards the unfused one below it.
-    if let Some(&deep) = fused
-        .iter()
-        .min_by(|&&a, &&b| s.pos[a][2].total_cmp(&s.pos[b][2]))
-    {
-        let z = match f.next_unfused(deep, 2, -1.0, 0.6 * dx, 1.6 * dx) {
-            Some(j) => f.boundary(deep, j, 2),
-            None => s.pos[deep][2] - 0.5 * dx,
-        };
-        a.penetration_depth_m = (top - z).max(0.0);
-    }
-    // Width: in the top layer, for every lattice column along x, the fused span in y refined at
-    // both edges; the widest.
-    let layer: Vec<usize> = fused
-        .iter()
-        .copied()
-        .filter(|&i| s.pos[i][2] > top - dx)
-        .collect();
-    let mut columns: std::collections::BTreeMap<i64, (usize, usize)> = Default::default();
-    for &i in &layer {
-        let key = (s.pos[i][0] / dx).floor() as i64;
-        let e = columns.entry(key).or_insert((i, i));
-        if s.pos[i][1] < s.pos[e.0][1] {
-            e.0 = i;
-        }
-        if s.pos[i][1] > s.pos[e.1][1] {
-            e.1 = i;
-        }
-    }
-    for (lo, hi) in columns.values() {
-        let edge = |i: usize, dir: f64| match f.next_unfused(i, 1, dir, 0.6 * dx, 1.6 * dx) {
-            Some(j) => f.boundary(i, j, 1),
-            None => s.pos[i][1] + dir * 0.5 * dx,
-        };
-        a.width_m = a.width_m.max(edge(*hi, 1.0) - edge(*lo, -1.0));
-    }
-    // Fused area at the section: fused cells within half a spacing of the plane.
+    // The section a welder would cut: the middle of the track so far, unless the case says.
     let section = case
         .spec
         .weld
         .section_x
         .unwrap_or(0.5 * (beam.start_x + beam.now_x));
     a.section_x_m = section;
-    let cell = |i: usize| {
-        let b = &case.bodies[s.body(i)];
-        (b.spacing[0], b.spacing[1] * b.spacing[2])
-    };
-    // The lattice column of fused particles nearest the plane, then its cells.
-    let nearest = fused
-        .iter()
-        .map(|&i| s.pos[i][0])
-        .min_by(|a, b| (a - section).abs().total_cmp(&(b - section).abs()));
-    if let Some(xc) = nearest {
-        a.fusion_area_m2 = fused
-            .iter()
-            .filter(|&&i| (s.pos[i][0] - xc).abs() < 0.25 * cell(i).0)
-            .map(|&i| cell(i).1)
-            .sum();
+    if !fused.is_empty() {
+        let field = FusionField::new(s, case);
+        let step = field.step();
+        let (lo, hi) = (case.domain_min, case.domain_max);
+        let down = [0.0, 0.0, -1.0];
+        // Depth: the deepest fused point under the track, on the plane of the beam's axis and,
+        // across a gap, on the plates' faces.
+        let mut planes = vec![beam.y];
+        if let Some(g) = find_gap(case) {
+            planes.extend([g.y_lo - 0.5 * dx, g.y_hi + 0.5 * dx]);
+        }
+        let (x0, x1) = (beam.start_x.min(beam.now_x), beam.start_x.max(beam.now_x));
+        let columns = ((x1 - x0) / step).ceil() as usize;
+        for &y in &planes {
+            for k in 0..=columns {
+                let x = x0 + k as f64 * step;
+                let from = [x, y, top - 0.5 * step];
+                if let Some((_, end)) = fused_extent(&field, from, down, top - lo[2]) {
+                    a.penetration_depth_m = a.penetration_depth_m.max(0.5 * step + end);
+                }
+            }
+        }
+        // Width: the fused span across the joint of the material's top surface at the section
+        // (where melt sagged into a gap, the surface is lower).
+        let profile = top_surface(&field, section, lo[1], hi[1] - lo[1], hi[2], lo[2]);
+        let phi: Vec<Option<f64>> = profile.iter().map(|p| p.map(|p| p.1)).collect();
+        if let Some((a0, a1)) = extent(&phi, step) {
+            a.width_m = a1 - a0;
+        }
+        // Fused area of the section.
+        a.fusion_area_m2 = fused_area(
+            &field,
+            [section, lo[1], lo[2]],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+            hi[1] - lo[1],
+            top - lo[2],
+        );
     }
     a.achieved = thickness > 0.0 && a.penetration_depth_m >= 0.75 * thickness;
     // Evaporated depth: the evaporated volume over the bead's top area so far.
@@ -299,7 +207,7 @@ pub fn measure(
     let area = a.width_m.max(2.0 * beam.spot_radius) * travel;
     a.evaporated_depth_m = evaporated_kg / rho / area;
     if let Some(g) = find_gap(case) {
-        let (bridged, open) = gap_state(case, s, &f, &g, beam, a.penetration_depth_m);
+        let (bridged, open) = gap_state(case, s, &g, beam, a.penetration_depth_m);
         a.gap_bridged_fraction = Some(bridged);
         a.gap_open_ahead = open;
     }
@@ -315,7 +223,6 @@ pub fn measure(
 fn gap_state(
     case: &Case,
     s: &Snapshot,
-    f: &Fusion,
     g: &Gap,
     beam: &BeamTrack,
     depth: f64,
@@ -352,7 +259,7 @@ fn gap_state(
         }
         let Some(c) = cell_of(p) else { continue };
         liquid[c] |= s.mobile(i);
-        if !in_slot && f.fused(i) {
+        if !in_slot && fused_now(s, i) {
             sides[c][(p[1] > g.y_hi) as usize] = true;
         }
         filled[c] |= in_slot && s.fused(i) && !s.mobile(i);

@@ -1,0 +1,62 @@
+// The time error of a heat step, estimated from the step itself: backward Euler's local error
+// is -dt^2/2 H'', and the difference of this step's enthalpy change from the last one's (scaled
+// by the steps' ratio w) measures it: e_i = (dH_i - w dH_prev_i) / 2. The beam's deposit is
+// taken out of both: it enters exactly (its energy, at the step's middle position), and where
+// metal boils off the cone's share jumps from one step to the next, which no step length
+// resolves. Partials: x the mass-weighted sum of e_i^2, y that of dH_i^2 (the whole change), so
+// the ledger (MODE 4) can form the step's relative error |e| / |dH|. Particles about to boil off
+// are left out. dh_prev takes this step's change less the deposit.
+#import index
+#import params
+#import flags
+#import material
+#import reduce
+#import heat
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read> enthalpy: array<vec2<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read> sim: SimState;
+@group(0) @binding(5) var<storage, read_write> dh_prev: array<f32>;
+@group(0) @binding(6) var<storage, read_write> partials: array<vec4<f32>>;
+@group(0) @binding(7) var<storage, read> beam_share: array<f32>;
+
+@compute @workgroup_size(RWG)
+fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
+        @builtin(num_workgroups) nwg: vec3<u32>) {
+    let g = group_index(wid, nwg);
+    var w = 0.0;
+    if (sim.dt_heat_prev > 0.0) {
+        w = sim.dt_heat / sim.dt_heat_prev;
+    }
+    // The beam's energy per kg of cone share this step (J/kg).
+    var deposit = 0.0;
+    if (sim.beam_mass > 0.0) {
+        deposit = sim.dt_heat * sim.beam_power / sim.beam_mass;
+    }
+    var v = vec4<f32>(0.0);
+    for (var e = 0u; e < RSPAN; e = e + 1u) {
+        let i = span_index(g, e, lid.x);
+        if (i < params.counts.x) {
+            var c = vec4<f32>(0.0);
+            let inf = info[i];
+            if (!has(inf, FIXED) && !has(inf, REMOVED)) {
+                let h = enthalpy[i];
+                let m = pos[i].w;
+                let dh = h.x - h.y;
+                let conducted = dh - deposit * beam_share[i] / m;
+                if (h.x < h_boil_end(materials[material_of(inf)])) {
+                    let err = 0.5 * (conducted - w * dh_prev[i]);
+                    c.x = m * err * err;
+                    c.y = m * dh * dh;
+                }
+                dh_prev[i] = conducted;
+            }
+            v = combine(v, c);
+        }
+    }
+    let total = workgroup_reduce(lid.x, v);
+    if (lid.x == 0u) {
+        partials[g] = total;
+    }
+}
