@@ -1,6 +1,7 @@
 // One workgroup folds the partials of a linear-solve reduction and updates the solver state.
-// MODE 0: start (r.z, r.r); 1: alpha = r.z / p.q; 2: beta and the convergence test of CG;
-// 3: convergence test of Jacobi. The solve is done when |r|^2 <= tol^2 |r0|^2 or the
+// Modes (Rust: shared_constants::SolveReduce): REDUCE_START (r.z, r.r); REDUCE_CG_ALPHA
+// (alpha = r.z / p.q); REDUCE_CG_BETA (beta and the convergence test of CG); REDUCE_JACOBI_NORM
+// (the convergence test of Jacobi). The solve is done when |r|^2 <= tol^2 |r0|^2 or the
 // iteration cap is reached; later kernels of the solve then return at once.
 #import params
 #import fold
@@ -14,16 +15,16 @@ override MODE: u32 = 0u;
 
 @compute @workgroup_size(RWG)
 fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
-    if (MODE != 0u && solver.done != 0u) {
+    if (MODE != REDUCE_START && solver.done != 0u) {
         return;
     }
     let s = fold(lid.x, partial_count(params.counts.x));
     if (lid.x != 0u) {
         return;
     }
-    let tol2 = heat.solver.x;
-    let cap = heat.options.x;
-    if (MODE == 0u) {
+    let tol2 = heat.tolerance2;
+    let cap = heat.max_iterations;
+    if (MODE == REDUCE_START) {
         solver.rz = s.x;
         solver.rr = s.y;
         solver.rr0 = s.y;
@@ -31,13 +32,13 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
         solver.alpha = 0.0;
         solver.beta = 0.0;
         solver.done = select(0u, 1u, s.y <= 0.0 || cap == 0u);
-    } else if (MODE == 1u) {
+    } else if (MODE == REDUCE_CG_ALPHA) {
         if (s.x <= 0.0) {
             solver.done = 1u;
         } else {
             solver.alpha = solver.rz / s.x;
         }
-    } else if (MODE == 2u) {
+    } else if (MODE == REDUCE_CG_BETA) {
         solver.beta = s.x / solver.rz;
         solver.rz = s.x;
         solver.rr = s.y;
@@ -45,7 +46,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
         if (s.y <= tol2 * solver.rr0 || solver.iter >= cap) {
             solver.done = 1u;
         }
-    } else {
+    } else { // REDUCE_JACOBI_NORM
         solver.rr = s.y;
         solver.iter = solver.iter + 1u;
         if (s.y <= tol2 * solver.rr0 || solver.iter >= cap) {

@@ -25,7 +25,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
     if (workgroupUniformLoad(&stop) != 0u) {
         return;
     }
-    let s = fold(lid.x, partial_count(flow.counts.x));
+    let s = fold(lid.x, partial_count(flow.mobile));
     if (lid.x != 0u) {
         return;
     }

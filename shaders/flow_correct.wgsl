@@ -1,6 +1,6 @@
 // Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); positions wrap
 // on periodic axes. The reference density moves towards the one the particle's temperature and
-// liquid fraction give, with the time constant flow.relax.x: a heat step may melt a particle
+// liquid fraction give, with the time constant flow.relax_time: a heat step may melt a particle
 // whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
 // a pressure jump of order B that throws melt out at the sound speed; spread over 20 acoustic
 // times it swells the melt. A particle that is not a number, or leaves the domain, stops the run; one
@@ -38,7 +38,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let t = thread_index(gid, nwg);
-    if (t >= flow.counts.x) {
+    if (t >= flow.mobile) {
         return;
     }
     let i = mobile_idx[t];
@@ -48,7 +48,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let a = acc[i];
     let u = v0.xyz + 0.5 * dt * (a0.xyz + a.xyz);
     var rho = vel[i].w;
-    if (flow.options.x == 0.0) {
+    if (flow.summation == 0u) {
         rho = v0.w + 0.5 * dt * (a0.w + a.w);
     }
     var p = pos0[i].xyz + 0.5 * dt * (v0.xyz + u);
@@ -62,7 +62,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     pos[i] = vec4<f32>(p, pos0[i].w);
     let th = thermal[i];
     let goal = reference_density(materials[material_of(info[i])], th.x, th.w);
-    rho_ref[i] = rho_ref[i] + (goal - rho_ref[i]) * min(dt / flow.relax.x, 1.0);
+    rho_ref[i] = rho_ref[i] + (goal - rho_ref[i]) * min(dt / flow.relax_time, 1.0);
     let ok = finite(p.x) && finite(p.y) && finite(p.z) && finite(u.x) && finite(u.y)
         && finite(u.z) && finite(rho) && rho > 0.0;
     if (!ok) {
@@ -80,7 +80,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             d[k] = d[k] - len[k] * round(d[k] / len[k]);
         }
     }
-    if (dot(d, d) > flow.viscosity.w) {
+    if (dot(d, d) > flow.rebuild_displacement2) {
         atomicStore(&flow_flags[FLAG_PENDING], 1u);
     }
 }

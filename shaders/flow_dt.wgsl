@@ -30,12 +30,12 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     var v = REDUCE_ZERO;
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let t = span_index(g, e, lid.x);
-        if (t < flow.counts.x) {
+        if (t < flow.mobile) {
             let i = mobile_idx[t];
             let u = vel[i].xyz;
             let speed = length(u);
             let a = length(acc[i].xyz);
-            var dt = flow.sound.y * h / (pc[i].y + speed);
+            var dt = flow.courant * h / (pc[i].y + speed);
             if (a > 0.0) {
                 dt = min(dt, 0.25 * sqrt(h / a));
             }

@@ -23,7 +23,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let t = thread_index(gid, nwg);
-    if (t >= flow.counts.x) {
+    if (t >= flow.mobile) {
         return;
     }
     let i = mobile_idx[t];

@@ -41,9 +41,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let h = params.sph.x;
     let support = 2.0 * h;
     // The seed's mu_ij: h u.r / (r^2 + eps^2 h^2).
-    let eps2 = flow.viscosity.z * flow.viscosity.z * h * h;
+    let eps2 = flow.eps * flow.eps * h * h;
     let pi_term = pci.x / (vi.w * vi.w);
-    let r0 = flow.sound.w;
+    let r0 = flow.lj_range;
     var a = vec3<f32>(0.0);
     var drho = 0.0;
     let first = nbr_offset[i] - chunk.base;
@@ -71,7 +71,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             let mu = h * ur / (len * len + eps2);
             let c = 0.5 * (pci.y + pcj.y);
             let rho = 0.5 * (vi.w + vj.w);
-            visc = (-flow.viscosity.x * c * mu + flow.viscosity.y * mu * mu) / rho;
+            visc = (-flow.alpha * c * mu + flow.beta * mu * mu) / rho;
         }
         // A solid neighbour presents its wall pressure at the liquid's own density.
         var pj_term = pcj.x / (vj.w * vj.w);
@@ -86,8 +86,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         if (!has(infj, MOBILE) && !has(infj, FUSED) && len < r0) {
             let q2 = (r0 / len) * (r0 / len);
             let q6 = q2 * q2 * q2;
-            a = a + flow.sound.z * (q6 * q6 - q6) / (len * len) * r;
+            a = a + flow.lj_strength * (q6 * q6 - q6) / (len * len) * r;
         }
     }
-    acc[i] = vec4<f32>(a + flow.gravity.xyz, drho);
+    acc[i] = vec4<f32>(a + flow.gravity, drho);
 }

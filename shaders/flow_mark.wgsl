@@ -23,6 +23,6 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     mark_mobile[i] = select(0u, 1u, mobile);
     mark_wall[i] = select(0u, 1u, present && !mobile && has(inf, NEAR_LIQUID));
     if (!mobile) {
-        pc[i] = vec2<f32>(flow.gravity.w, flow.sound.x);
+        pc[i] = vec2<f32>(flow.ambient_pressure, flow.sound_speed);
     }
 }

@@ -20,7 +20,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let t = thread_index(gid, nwg);
-    if (t >= flow.counts.x) {
+    if (t >= flow.mobile) {
         return;
     }
     let i = mobile_idx[t];
@@ -32,7 +32,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     vel0[i] = v;
     acc0[i] = a;
     var rho = v.w;
-    if (flow.options.x == 0.0) {
+    if (flow.summation == 0u) {
         rho = rho + dt * a.w;
     }
     vel[i] = vec4<f32>(v.xyz + dt * a.xyz, rho);

@@ -47,10 +47,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         let w = kernel_w(length(d));
         if (w > 0.0) {
             sw = sw + w;
-            sp = sp + (pc[j].x + vel[j].w * dot(flow.gravity.xyz, d)) * w;
+            sp = sp + (pc[j].x + vel[j].w * dot(flow.gravity, d)) * w;
         }
     }
-    let p0 = flow.gravity.w;
+    let p0 = flow.ambient_pressure;
     var p = p0;
     if (sw > 0.0) {
         p = max(sp / sw, p0);

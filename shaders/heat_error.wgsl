@@ -4,7 +4,7 @@
 // taken out of both: it enters exactly (its energy, at the step's middle position), and where
 // metal boils off the cone's share jumps from one step to the next, which no step length
 // resolves. Partials: x the mass-weighted sum of e_i^2, y that of dH_i^2 (the whole change), so
-// the ledger (MODE 4) can form the step's relative error |e| / |dH|. Particles about to boil off
+// the ledger (LEDGER_TIME_ERROR) can form the step's relative error |e| / |dH|. Particles about to boil off
 // are left out. dh_prev takes this step's change less the deposit.
 #import index
 #import params

@@ -47,7 +47,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                     if (f >= 0.5 && !has(inf, RIGID)) {
                         inf = inf | FUSED;
                     }
-                    if (heat.options.y == 0u && h >= h_boil_end(m) && !has(inf, RIGID)) {
+                    if (heat.vapour_gas == 0u && h >= h_boil_end(m) && !has(inf, RIGID)) {
                         inf = inf | REMOVED;
                         let mass = pos[i].w;
                         c.x = mass * (h - enthalpy0[i]);

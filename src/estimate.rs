@@ -4,6 +4,8 @@ use crate::case::Case;
 
 /// Standard gravity (m/s^2), along -z.
 pub const GRAVITY: f64 = 9.81;
+/// Tait exponent of the liquid.
+pub const TAIT_GAMMA: f64 = 7.0;
 
 /// Neighbours of an interior lattice particle within the kernel support 2h.
 pub fn lattice_neighbours(h_over_dx: f64) -> u64 {
@@ -23,27 +25,39 @@ pub fn lattice_neighbours(h_over_dx: f64) -> u64 {
     c
 }
 
-/// Bytes of GPU memory a case needs, roughly: particle arrays, the sort, neighbour lists and
-/// per-pair heat coefficients, solver vectors.
+/// Bytes per particle of the storage every run holds: the particle state (pos, vel, thermal 16
+/// each; enthalpy, exchange 8; enthalpy0, info, peak, id, rho_ref, dh_prev 4; corr 32), the
+/// heat solver (five CG vectors and the beam share 4 each, the system 16) and the cell sort and
+/// list (cell, rank, permutation, list offset 4 each, sort scratch 16). The `memory_estimate`
+/// test holds these to what the allocations make.
+const BYTES_PER_PARTICLE: u64 = 3 * 16 + 2 * 8 + 6 * 4 + 32 + 6 * 4 + 16 + 4 * 4 + 16;
+/// With melt flow: acceleration, its predictor copy, the predictor's velocity and position, the
+/// positions at the last list build (16 each), pressure and sound speed (8), the mobile and
+/// wall marks and index lists (4 each).
+const BYTES_PER_PARTICLE_FLOW: u64 = 5 * 16 + 8 + 4 * 4;
+/// Per neighbour-list entry: the entry, the pair's heat coefficient and its geometry (4 each).
+const BYTES_PER_PAIR: u64 = 12;
+
+/// Bytes of GPU storage a case needs: per particle, per neighbour-list entry (at the list's
+/// first capacity) and per grid cell.
 pub fn gpu_memory_bytes(case: &Case) -> u64 {
     let n = case.particles();
-    let skin = if case.spec.physics.flow {
-        1.0 + case.spec.flow.skin / 2.0
+    let flow = case.spec.physics.flow;
+    let skin = if flow {
+        case.spec.flow.skin * case.h
     } else {
-        1.0
+        0.0
     };
-    let pairs = (lattice_neighbours(case.spec.numerics.h_over_dx) as f64 * skin.powi(3)) as u64;
-    // per particle: pos, vel (16 each), 8 scalars of state, sort (4 words + 16 scratch),
-    // list offsets, 8 solver vectors, flow state (48)
-    let per_particle = 32 + 32 + 32 + 4 + 32 + if case.spec.physics.flow { 48 } else { 0 };
-    // per pair: the list entry and a heat coefficient
-    let per_pair = 8;
+    let radius = 2.0 * case.h + skin;
+    let pairs = crate::neighbours::list_entries_per_particle(radius, case.h) as u64;
+    let per_particle = BYTES_PER_PARTICLE + if flow { BYTES_PER_PARTICLE_FLOW } else { 0 };
     let cells: u64 = {
         let l = case.domain_length();
-        let c = 2.0 * case.h;
-        (0..3).map(|a| (l[a] / c).floor().max(1.0) as u64).product()
+        (0..3)
+            .map(|a| (l[a] / radius).floor().max(1.0) as u64)
+            .product()
     };
-    n * per_particle + n * pairs * per_pair + cells * 8
+    n * per_particle + n * pairs * BYTES_PER_PAIR + cells * 4
 }
 
 /// The heat step (s): a fixed `numerics.heat_dt`, else the smaller of the diffusion limit

@@ -1,19 +1,13 @@
 // A particle's `info` word: flag bits, body index (bits 8..16), material index (bits 16..24).
-// Rust: particles::flags.
-
-const FIXED: u32 = 1u;
-const RIGID: u32 = 2u;
-const FUSED: u32 = 4u;
-const REMOVED: u32 = 8u;
-const MOBILE: u32 = 16u;
-const NEAR_LIQUID: u32 = 32u;
+// The bits and shifts (FIXED, RIGID, FUSED, REMOVED, MOBILE, NEAR_LIQUID, BODY_SHIFT,
+// MATERIAL_SHIFT) come from Rust (shared_constants.rs) in the composed prelude.
 
 fn body_of(info: u32) -> u32 {
-    return (info >> 8u) & 0xffu;
+    return (info >> BODY_SHIFT) & 0xffu;
 }
 
 fn material_of(info: u32) -> u32 {
-    return (info >> 16u) & 0xffu;
+    return (info >> MATERIAL_SHIFT) & 0xffu;
 }
 
 fn has(info: u32, flag: u32) -> bool {

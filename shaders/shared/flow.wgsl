@@ -4,23 +4,35 @@
 #import material
 
 struct FlowParams {
-    // x: artificial sound speed c0 (m/s), y: Courant number K, z: Lennard-Jones strength D
-    // (m^2/s^2), w: Lennard-Jones r0 (m)
-    sound: vec4<f32>,
-    // xyz: gravity (m/s^2), w: ambient pressure p0 (Pa)
-    gravity: vec4<f32>,
-    // x: alpha, y: beta, z: eps of the artificial viscosity, w: (skin / 2)^2, the squared
-    // displacement after which neighbour lists are rebuilt (m^2)
-    viscosity: vec4<f32>,
-    // x: density by continuity (0) or summation (1), y: vapour as gas (1), z: Tait exponent,
-    // w: ratio of specific heats of the vapour
-    options: vec4<f32>,
-    // x: time over which a particle's reference density follows a change of its thermal state
+    // artificial sound speed c0 (m/s), Courant number K
+    sound_speed: f32,
+    courant: f32,
+    // Lennard-Jones strength D (m^2/s^2) and range r0 (m)
+    lj_strength: f32,
+    lj_range: f32,
+    // (m/s^2); ambient pressure p0 (Pa)
+    gravity: vec3<f32>,
+    ambient_pressure: f32,
+    // the artificial viscosity's alpha, beta, eps
+    alpha: f32,
+    beta: f32,
+    eps: f32,
+    // (skin / 2)^2: the squared displacement after which neighbour lists are rebuilt (m^2)
+    rebuild_displacement2: f32,
+    // density by summation (1) or continuity (0); vapour as gas (1)
+    summation: u32,
+    vapour_gas: u32,
+    // Tait exponent of the liquid; ratio of specific heats of the vapour
+    tait_gamma: f32,
+    gas_gamma: f32,
+    // time over which a particle's reference density follows a change of its thermal state
     // (s): 20 acoustic times h / c0, whatever the heat step
-    relax: vec4<f32>,
-    // x: moving particles, y: solid particles next to them (the lengths of the index lists
-    // the flow kernels run over)
-    counts: vec4<u32>,
+    relax_time: f32,
+    // moving particles, solid particles next to them (the lengths of the index lists the flow
+    // kernels run over)
+    mobile: u32,
+    walls: u32,
+    _pad: u32,
 }
 
 // flow_flags[0]: a rebuild is pending (set during a step by the corrector); [1]: halted (no
@@ -28,12 +40,8 @@ struct FlowParams {
 // left the domain); [3]: 1 + the input index of the particle at fault; [4]: the clock reached
 // its target. A step's kernels before the clock do not start while a rebuild is pending, the
 // target reached or an error raised; the clock then halts the rest, so a step either runs
-// whole or not at all.
-const FLAG_PENDING: u32 = 0u;
-const FLAG_HALT: u32 = 1u;
-const FLAG_ERROR: u32 = 2u;
-const FLAG_PARTICLE: u32 = 3u;
-const FLAG_TARGET: u32 = 4u;
+// whole or not at all. The slots (FLAG_PENDING, FLAG_HALT, FLAG_ERROR, FLAG_PARTICLE,
+// FLAG_TARGET) come from Rust (shared_constants.rs) in the composed prelude.
 
 @group(0) @binding(25) var<uniform> flow: FlowParams;
 @group(0) @binding(26) var<storage, read_write> flow_flags: array<atomic<u32>, 8>;
@@ -69,16 +77,16 @@ fn reference_density(m: Material, t: f32, f: f32) -> f32 {
 //   p = B ((rho / rho_ref)^gamma - 1) + p0,  B = rho* c0^2 / gamma.
 // Vapour (vapour = "gas"): ideal gas p = rho R_s T. Solid: p0 (decision 7).
 fn equation_of_state(m: Material, rho: f32, t: f32, rho_ref: f32, mobile: bool) -> vec2<f32> {
-    let p0 = flow.gravity.w;
-    let c0 = flow.sound.x;
+    let p0 = flow.ambient_pressure;
+    let c0 = flow.sound_speed;
     if (!mobile) {
         return vec2<f32>(p0, c0);
     }
-    if (flow.options.y == 1.0 && t > m.melt.y) {
+    if (flow.vapour_gas == 1u && t > m.melt.y) {
         let rs = m.extra.y;
-        return vec2<f32>(rho * rs * t, sqrt(flow.options.w * rs * t));
+        return vec2<f32>(rho * rs * t, sqrt(flow.gas_gamma * rs * t));
     }
-    let gamma = flow.options.z;
+    let gamma = flow.tait_gamma;
     let b = m.gas.w * c0 * c0 / gamma;
     return vec2<f32>(b * (pow(rho / rho_ref, gamma) - 1.0) + p0, c0);
 }

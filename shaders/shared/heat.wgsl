@@ -3,18 +3,27 @@
 #import cone
 
 struct HeatParams {
-    // x, y: beam axis at t = 0; z: surface the cone hangs from; w: absorption depth L (m).
-    // Positions are relative to the domain's minimum corner.
-    beam_origin: vec4<f32>,
-    // x: travel speed (m/s), y: spot radius R (m), z: absorbed power eta P (W), w: 1 with a beam
-    beam: vec4<f32>,
-    // x: the beam is off once its axis passes this x (m), y: or after this time (s)
-    beam_stop: vec4<f32>,
-    // x: relative residual tolerance squared of the linear solve
-    solver: vec4<f32>,
-    // x: iteration cap, y: vapour mode (0 remove, 1 gas), z: 1 if the heat step advances the clock,
-    // w: beam.void (0 share, 1 transmit)
-    options: vec4<u32>,
+    // the beam axis at t = 0 and the surface the cone hangs from (m, relative to the domain's
+    // minimum corner); absorption depth L (m)
+    beam_start: vec3<f32>,
+    beam_depth: f32,
+    // travel speed (m/s), spot radius R (m), absorbed power eta P (W), 1 with a beam
+    beam_speed: f32,
+    beam_radius: f32,
+    beam_power: f32,
+    beam_on: u32,
+    // the beam is off once its axis passes this x (m), or after this time (s)
+    beam_stop_x: f32,
+    beam_stop_time: f32,
+    // relative residual tolerance squared of the linear solve; its iteration cap
+    tolerance2: f32,
+    max_iterations: u32,
+    // vapour mode (0 remove, 1 gas); 1 if the heat step advances the clock; beam.void (0 share,
+    // 1 transmit)
+    vapour_gas: u32,
+    owns_clock: u32,
+    void_transmits: u32,
+    _pad: u32,
 }
 
 // A body's box; min.w holds its fixed temperature (K), or a negative value if it has none.
@@ -70,12 +79,12 @@ struct SimState {
 
 // Fraction of the step [t, t + dt] during which the beam is on.
 fn beam_on_fraction(t: f32, dt: f32) -> f32 {
-    if (heat.beam.w == 0.0 || dt <= 0.0) {
+    if (heat.beam_on == 0u || dt <= 0.0) {
         return 0.0;
     }
-    var t_off = heat.beam_stop.y;
-    if (heat.beam.x > 0.0) {
-        t_off = min(t_off, (heat.beam_stop.x - heat.beam_origin.x) / heat.beam.x);
+    var t_off = heat.beam_stop_time;
+    if (heat.beam_speed > 0.0) {
+        t_off = min(t_off, (heat.beam_stop_x - heat.beam_start.x) / heat.beam_speed);
     }
     return clamp((t_off - t) / dt, 0.0, 1.0);
 }
@@ -83,15 +92,15 @@ fn beam_on_fraction(t: f32, dt: f32) -> f32 {
 // The volume a particle's lattice cell (centre p, edges `cell`) shares with the cone whose
 // axis passes through (xc, beam_origin.y) (m^3).
 fn cone_share(p: vec3<f32>, cell: vec3<f32>, xc: f32) -> f32 {
-    let axis = vec3<f32>(xc, heat.beam_origin.y, heat.beam_origin.z);
+    let axis = vec3<f32>(xc, heat.beam_start.y, heat.beam_start.z);
     let c = p - axis;
-    return cone_box_volume(heat.beam.y, heat.beam_origin.w, c - 0.5 * cell, c + 0.5 * cell);
+    return cone_box_volume(heat.beam_radius, heat.beam_depth, c - 0.5 * cell, c + 0.5 * cell);
 }
 
 // Start of the time interval a heat step covers: the step advances the clock itself (heat
 // only) or catches up with flow steps that already did.
 fn step_start(time: f32, dt: f32) -> f32 {
-    if (heat.options.z == 1u) {
+    if (heat.owns_clock == 1u) {
         return time;
     }
     return time - dt;
@@ -100,5 +109,5 @@ fn step_start(time: f32, dt: f32) -> f32 {
 // Beam axis x for the step starting at t: the middle of the part of the step the beam is on.
 fn beam_axis_at(t: f32, dt: f32) -> f32 {
     let f = beam_on_fraction(t, dt);
-    return heat.beam_origin.x + heat.beam.x * (t + 0.5 * f * dt);
+    return heat.beam_start.x + heat.beam_speed * (t + 0.5 * f * dt);
 }

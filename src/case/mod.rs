@@ -4,6 +4,7 @@ pub mod locate;
 pub mod material;
 pub mod spec;
 mod validate;
+mod validate_material;
 
 pub use material::Material;
 pub use spec::CaseFile;

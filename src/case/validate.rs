@@ -4,6 +4,7 @@
 use super::locate;
 use super::material::{self, Material};
 use super::spec::{self, CaseFile};
+use super::validate_material::resolve_material;
 use crate::error::{Error, Result};
 use serde::Serialize;
 
@@ -90,27 +91,27 @@ impl Case {
 
 const AXES: [&str; 3] = ["x", "y", "z"];
 
-struct Checker {
-    errors: Vec<(String, String)>,
+pub(super) struct Checker {
+    pub(super) errors: Vec<(String, String)>,
 }
 
 impl Checker {
-    fn fail(&mut self, key: impl Into<String>, reason: impl Into<String>) {
+    pub(super) fn fail(&mut self, key: impl Into<String>, reason: impl Into<String>) {
         self.errors.push((key.into(), reason.into()));
     }
-    fn positive(&mut self, key: &str, v: f64) -> bool {
+    pub(super) fn positive(&mut self, key: &str, v: f64) -> bool {
         if v > 0.0 {
             return true;
         }
         self.fail(key, format!("must be > 0, got {v}"));
         false
     }
-    fn non_negative(&mut self, key: &str, v: f64) {
+    pub(super) fn non_negative(&mut self, key: &str, v: f64) {
         if v < 0.0 {
             self.fail(key, format!("must be >= 0, got {v}"));
         }
     }
-    fn within(&mut self, key: &str, v: f64, lo: f64, hi: f64) {
+    pub(super) fn within(&mut self, key: &str, v: f64, lo: f64, hi: f64) {
         if !(lo..=hi).contains(&v) {
             self.fail(key, format!("must be in [{lo}, {hi}], got {v}"));
         }
@@ -142,167 +143,6 @@ fn non_finite(v: &toml::Value, path: String, out: &mut Vec<(String, String)>) {
     }
 }
 
-fn resolve_material(c: &mut Checker, name: &str, m: &spec::MaterialSpec) -> Option<Material> {
-    let key = |f: &str| format!("materials.{name}.{f}");
-    let base = match &m.base {
-        Some(b) => match material::builtin(b) {
-            Some(mat) => Some(mat),
-            None => {
-                c.fail(
-                    key("base"),
-                    format!("unknown built-in material {b:?} (known: iron)"),
-                );
-                return None;
-            }
-        },
-        None => None,
-    };
-    let mut missing = false;
-    let mut get = |c: &mut Checker, f: &str, v: Option<f64>, b: Option<f64>| -> f64 {
-        match v.or(b) {
-            Some(x) => x,
-            None => {
-                c.fail(key(f), "missing (give it, or `base` a built-in material)");
-                missing = true;
-                0.0
-            }
-        }
-    };
-    let b = base.as_ref();
-    let mat = Material {
-        name: name.to_owned(),
-        solid_density: get(
-            c,
-            "solid_density",
-            m.solid_density,
-            b.map(|b| b.solid_density),
-        ),
-        solid: Vec::new(),
-        liquid_cp: get(c, "liquid_cp", m.liquid_cp, b.map(|b| b.liquid_cp)),
-        liquid_conductivity: get(
-            c,
-            "liquid_conductivity",
-            m.liquid_conductivity,
-            b.map(|b| b.liquid_conductivity),
-        ),
-        liquid_density: get(
-            c,
-            "liquid_density",
-            m.liquid_density,
-            b.map(|b| b.liquid_density),
-        ),
-        liquid_density_slope: get(
-            c,
-            "liquid_density_slope",
-            m.liquid_density_slope,
-            b.map(|b| b.liquid_density_slope),
-        ),
-        melting_temperature: get(
-            c,
-            "melting_temperature",
-            m.melting_temperature,
-            b.map(|b| b.melting_temperature),
-        ),
-        latent_heat_fusion: get(
-            c,
-            "latent_heat_fusion",
-            m.latent_heat_fusion,
-            b.map(|b| b.latent_heat_fusion),
-        ),
-        boiling_temperature: get(
-            c,
-            "boiling_temperature",
-            m.boiling_temperature,
-            b.map(|b| b.boiling_temperature),
-        ),
-        latent_heat_vaporisation: get(
-            c,
-            "latent_heat_vaporisation",
-            m.latent_heat_vaporisation,
-            b.map(|b| b.latent_heat_vaporisation),
-        ),
-        gas_cp: get(c, "gas_cp", m.gas_cp, b.map(|b| b.gas_cp)),
-        gas_conductivity: get(
-            c,
-            "gas_conductivity",
-            m.gas_conductivity,
-            b.map(|b| b.gas_conductivity),
-        ),
-        molar_mass: get(c, "molar_mass", m.molar_mass, b.map(|b| b.molar_mass)),
-    };
-    let solid = m.solid.clone().or(base.map(|b| b.solid));
-    if solid.is_none() {
-        c.fail(
-            key("solid"),
-            "missing: a table of { T, cp, conductivity } rows",
-        );
-    }
-    if missing || solid.is_none() {
-        return None;
-    }
-    let mut mat = Material {
-        solid: solid.unwrap(),
-        ..mat
-    };
-    let mut ok = true;
-    if mat.solid.is_empty() {
-        c.fail(key("solid"), "needs at least one row");
-        ok = false;
-    }
-    for (i, r) in mat.solid.iter().enumerate() {
-        ok &= c.positive(&key(&format!("solid[{i}].T")), r.t);
-        ok &= c.positive(&key(&format!("solid[{i}].cp")), r.cp);
-        ok &= c.positive(&key(&format!("solid[{i}].conductivity")), r.conductivity);
-        if i > 0 && r.t <= mat.solid[i - 1].t {
-            c.fail(
-                key(&format!("solid[{i}].T")),
-                format!(
-                    "the table must be strictly increasing in T: {} K follows {} K",
-                    r.t,
-                    mat.solid[i - 1].t
-                ),
-            );
-            ok = false;
-        }
-    }
-    for (f, v) in [
-        ("solid_density", mat.solid_density),
-        ("liquid_cp", mat.liquid_cp),
-        ("liquid_conductivity", mat.liquid_conductivity),
-        ("liquid_density", mat.liquid_density),
-        ("melting_temperature", mat.melting_temperature),
-        ("latent_heat_fusion", mat.latent_heat_fusion),
-        ("boiling_temperature", mat.boiling_temperature),
-        ("latent_heat_vaporisation", mat.latent_heat_vaporisation),
-        ("gas_cp", mat.gas_cp),
-        ("gas_conductivity", mat.gas_conductivity),
-        ("molar_mass", mat.molar_mass),
-    ] {
-        ok &= c.positive(&key(f), v);
-    }
-    if mat.melting_temperature >= mat.boiling_temperature {
-        c.fail(
-            key("melting_temperature"),
-            format!(
-                "must be below boiling_temperature ({} K >= {} K)",
-                mat.melting_temperature, mat.boiling_temperature
-            ),
-        );
-        ok = false;
-    }
-    let rho_at_boil = mat.liquid_density
-        - mat.liquid_density_slope * (mat.boiling_temperature - mat.melting_temperature);
-    if ok && rho_at_boil <= 0.0 {
-        c.fail(
-            key("liquid_density_slope"),
-            format!("makes the liquid density {rho_at_boil} kg/m^3 at boiling"),
-        );
-        ok = false;
-    }
-    mat.name = name.to_owned();
-    ok.then_some(mat)
-}
-
 fn check_box(c: &mut Checker, key: &str, min: [f64; 3], max: [f64; 3]) -> bool {
     let mut ok = true;
     for a in 0..3 {
@@ -320,34 +160,8 @@ fn check_box(c: &mut Checker, key: &str, min: [f64; 3], max: [f64; 3]) -> bool {
     ok
 }
 
-pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
-    let mut c = Checker { errors: Vec::new() };
-    if let Ok(v) = text.parse::<toml::Table>() {
-        non_finite(&toml::Value::Table(v), String::new(), &mut c.errors);
-    }
-    let finite = c.errors.is_empty();
-    let d = &spec.domain;
-    let domain_ok = finite && check_box(&mut c, "domain", d.min, d.max);
-    let mut periodic = [false; 3];
-    for (i, p) in d.periodic.iter().enumerate() {
-        match AXES.iter().position(|a| a == p) {
-            Some(a) => periodic[a] = true,
-            None => c.fail(
-                format!("domain.periodic[{i}]"),
-                format!("unknown axis {p:?}: use \"x\", \"y\" or \"z\""),
-            ),
-        }
-    }
-
-    // Materials: the case's own, then built-ins referenced by name.
-    let mut materials: Vec<Material> = Vec::new();
-    for (name, m) in &spec.materials {
-        if let Some(mat) = resolve_material(&mut c, name, m) {
-            materials.push(mat);
-        }
-    }
-
-    let n = &spec.numerics;
+/// The numerics section; whether dx is usable for the lattice.
+fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
     let dx_ok = c.positive("numerics.dx", n.dx);
     c.within("numerics.h_over_dx", n.h_over_dx, 1.0, 2.5);
     if c.positive("numerics.courant", n.courant) && n.courant > 1.0 {
@@ -381,6 +195,11 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
         c.fail("numerics.nonlinear_passes", "must be >= 1, got 0");
     }
 
+    dx_ok
+}
+
+/// Flow, physics, weld and output keys.
+fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     let f = &spec.flow;
     c.non_negative("flow.alpha", f.alpha);
     c.non_negative("flow.beta", f.beta);
@@ -412,27 +231,38 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
             format!("must be in [64, 8192], got {}", spec.output.image_width),
         );
     }
+}
 
-    if let Some(b) = &spec.beam {
-        c.positive("beam.power", b.power);
-        if c.positive("beam.efficiency", b.efficiency) && b.efficiency > 1.0 {
-            c.fail(
-                "beam.efficiency",
-                format!("must be <= 1, got {}", b.efficiency),
-            );
-        }
-        c.non_negative("beam.speed", b.speed);
-        c.positive("beam.spot_radius", b.spot_radius);
-        c.positive("beam.depth", b.depth);
-        if b.stop_x.is_some() && b.stop_time.is_some() {
-            c.fail("beam.stop_time", "give stop_x or stop_time, not both");
-        }
-        if let Some(t) = b.stop_time {
-            c.positive("beam.stop_time", t);
-        }
+fn check_beam(c: &mut Checker, b: &spec::Beam) {
+    c.positive("beam.power", b.power);
+    if c.positive("beam.efficiency", b.efficiency) && b.efficiency > 1.0 {
+        c.fail(
+            "beam.efficiency",
+            format!("must be <= 1, got {}", b.efficiency),
+        );
     }
+    c.non_negative("beam.speed", b.speed);
+    c.positive("beam.spot_radius", b.spot_radius);
+    c.positive("beam.depth", b.depth);
+    if b.stop_x.is_some() && b.stop_time.is_some() {
+        c.fail("beam.stop_time", "give stop_x or stop_time, not both");
+    }
+    if let Some(t) = b.stop_time {
+        c.positive("beam.stop_time", t);
+    }
+}
 
-    // Bodies.
+/// Every body with its material resolved (built-ins added to `materials` as they are named)
+/// and its lattice fixed.
+fn resolve_bodies(
+    c: &mut Checker,
+    spec: &CaseFile,
+    materials: &mut Vec<Material>,
+    domain_ok: bool,
+    finite: bool,
+) -> Vec<Body> {
+    let (d, n) = (&spec.domain, &spec.numerics);
+    let dx_ok = n.dx.is_finite() && n.dx > 0.0;
     if spec.bodies.is_empty() {
         c.fail("body", "a case needs at least one [[body]]");
     }
@@ -463,7 +293,7 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
         if let Some(t) = b.fixed_temperature {
             c.positive(&format!("{key}.fixed_temperature"), t);
         }
-        if !finite || !check_box(&mut c, &key, b.min, b.max) {
+        if !finite || !check_box(c, &key, b.min, b.max) {
             continue;
         }
         if domain_ok {
@@ -510,6 +340,11 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
             });
         }
     }
+    bodies
+}
+
+fn check_overlaps_and_probes(c: &mut Checker, spec: &CaseFile, bodies: &[Body], domain_ok: bool) {
+    let (d, n) = (&spec.domain, &spec.numerics);
     // Bodies may touch but not overlap.
     for i in 0..bodies.len() {
         for j in i + 1..bodies.len() {
@@ -541,12 +376,15 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
             );
         }
     }
+}
 
-    if !c.errors.is_empty() {
+impl Checker {
+    /// The errors found, each with the line of its key in the file.
+    fn into_error(mut self, text: &str, file: &str) -> Error {
         // One message per key: a NaN need not also be reported as not positive.
         let mut seen = std::collections::HashSet::new();
-        c.errors.retain(|(k, _)| seen.insert(k.clone()));
-        let mut errs: Vec<Error> = c
+        self.errors.retain(|(k, _)| seen.insert(k.clone()));
+        let mut errs: Vec<Error> = self
             .errors
             .into_iter()
             .map(|(key, reason)| {
@@ -554,11 +392,52 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
                 Error::Invalid { key, reason, line }
             })
             .collect();
-        return Err(if errs.len() == 1 {
+        if errs.len() == 1 {
             errs.pop().unwrap()
         } else {
             Error::Many(errs)
-        });
+        }
+    }
+}
+
+pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
+    let mut c = Checker { errors: Vec::new() };
+    if let Ok(v) = text.parse::<toml::Table>() {
+        non_finite(&toml::Value::Table(v), String::new(), &mut c.errors);
+    }
+    let finite = c.errors.is_empty();
+    let d = &spec.domain;
+    let domain_ok = finite && check_box(&mut c, "domain", d.min, d.max);
+    let mut periodic = [false; 3];
+    for (i, p) in d.periodic.iter().enumerate() {
+        match AXES.iter().position(|a| a == p) {
+            Some(a) => periodic[a] = true,
+            None => c.fail(
+                format!("domain.periodic[{i}]"),
+                format!("unknown axis {p:?}: use \"x\", \"y\" or \"z\""),
+            ),
+        }
+    }
+
+    // Materials: the case's own, then built-ins referenced by name.
+    let mut materials: Vec<Material> = Vec::new();
+    for (name, m) in &spec.materials {
+        if let Some(mat) = resolve_material(&mut c, name, m) {
+            materials.push(mat);
+        }
+    }
+
+    let n = &spec.numerics;
+    check_numerics(&mut c, n);
+    check_flow_and_outputs(&mut c, &spec);
+    if let Some(b) = &spec.beam {
+        check_beam(&mut c, b);
+    }
+    let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
+    check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
+
+    if !c.errors.is_empty() {
+        return Err(c.into_error(text, file));
     }
     let h = n.h_over_dx * n.dx;
     let gravity = spec.physics.gravity.unwrap_or(spec.physics.flow);

@@ -7,16 +7,27 @@ use bytemuck::{Pod, Zeroable};
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 pub struct FlowParams {
-    pub sound: [f32; 4],
-    pub gravity: [f32; 4],
-    pub viscosity: [f32; 4],
-    pub options: [f32; 4],
-    pub relax: [f32; 4],
-    pub counts: [u32; 4],
+    pub sound_speed: f32,
+    pub courant: f32,
+    pub lj_strength: f32,
+    pub lj_range: f32,
+    pub gravity: [f32; 3],
+    pub ambient_pressure: f32,
+    pub alpha: f32,
+    pub beta: f32,
+    pub eps: f32,
+    pub rebuild_displacement2: f32,
+    pub summation: u32,
+    pub vapour_gas: u32,
+    pub tait_gamma: f32,
+    pub gas_gamma: f32,
+    pub relax_time: f32,
+    pub mobile: u32,
+    pub walls: u32,
+    pub _pad: u32,
 }
 
-/// Tait exponent of the liquid.
-pub const TAIT_GAMMA: f64 = 7.0;
+pub use crate::estimate::TAIT_GAMMA;
 /// Ratio of specific heats of a monatomic vapour.
 pub const GAS_GAMMA: f64 = 5.0 / 3.0;
 
@@ -48,33 +59,26 @@ pub fn flow_params(case: &Case) -> FlowParams {
     } else {
         0.0
     };
+    let f = &case.spec.flow;
     FlowParams {
-        sound: [
-            c0 as f32,
-            case.spec.numerics.courant as f32,
-            lennard_jones_strength(case) as f32,
-            (LJ_RANGE * case.dx()) as f32,
-        ],
-        gravity: [
-            0.0,
-            0.0,
-            g as f32,
-            case.spec.physics.ambient_pressure as f32,
-        ],
-        viscosity: [
-            case.spec.flow.alpha as f32,
-            case.spec.flow.beta as f32,
-            case.spec.flow.eps as f32,
-            (0.5 * skin).powi(2) as f32,
-        ],
-        options: [
-            (case.spec.flow.density == DensityMethod::Summation) as u32 as f32,
-            (case.spec.physics.vapour == Vapour::Gas) as u32 as f32,
-            TAIT_GAMMA as f32,
-            GAS_GAMMA as f32,
-        ],
-        relax: [relax_time(case) as f32, 0.0, 0.0, 0.0],
-        counts: [0; 4],
+        sound_speed: c0 as f32,
+        courant: case.spec.numerics.courant as f32,
+        lj_strength: lennard_jones_strength(case) as f32,
+        lj_range: (LJ_RANGE * case.dx()) as f32,
+        gravity: [0.0, 0.0, g as f32],
+        ambient_pressure: case.spec.physics.ambient_pressure as f32,
+        alpha: f.alpha as f32,
+        beta: f.beta as f32,
+        eps: f.eps as f32,
+        rebuild_displacement2: (0.5 * skin).powi(2) as f32,
+        summation: (f.density == DensityMethod::Summation) as u32,
+        vapour_gas: (case.spec.physics.vapour == Vapour::Gas) as u32,
+        tait_gamma: TAIT_GAMMA as f32,
+        gas_gamma: GAS_GAMMA as f32,
+        relax_time: relax_time(case) as f32,
+        mobile: 0,
+        walls: 0,
+        _pad: 0,
     }
 }
 
@@ -86,7 +90,26 @@ mod tests {
             super::FlowParams,
             "flow_forces",
             "FlowParams",
-            [sound, gravity, viscosity, options, relax, counts]
+            [
+                sound_speed,
+                courant,
+                lj_strength,
+                lj_range,
+                gravity,
+                ambient_pressure,
+                alpha,
+                beta,
+                eps,
+                rebuild_displacement2,
+                summation,
+                vapour_gas,
+                tait_gamma,
+                gas_gamma,
+                relax_time,
+                mobile,
+                walls,
+                _pad
+            ]
         );
     }
 }

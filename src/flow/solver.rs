@@ -11,16 +11,18 @@ use super::gpu_types::{flow_params, FlowParams};
 use crate::case::{spec::DensityMethod, Case};
 use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
-use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState};
+use crate::heat::HeatSolver;
 use crate::neighbours::list::{PairBindings, Subset};
 use crate::neighbours::Neighbours;
+use crate::state::{ParticleState, SimState};
 use std::rc::Rc;
 
 /// Flag words (shaders/shared/flow.wgsl).
-const FLAG_PENDING: usize = 0;
-const FLAG_ERROR: usize = 2;
-const FLAG_PARTICLE: usize = 3;
-const FLAG_TARGET: usize = 4;
+use crate::shared_constants::flow_flags;
+const FLAG_PENDING: usize = flow_flags::PENDING as usize;
+const FLAG_ERROR: usize = flow_flags::ERROR as usize;
+const FLAG_PARTICLE: usize = flow_flags::PARTICLE as usize;
+const FLAG_TARGET: usize = flow_flags::TARGET as usize;
 
 /// A kernel used before and after the clock in a step: two pipelines.
 struct Twice {
@@ -286,7 +288,8 @@ impl FlowSolver {
         let counts: Vec<u32> = self.staging.read(gpu, 8);
         self.mobile = counts[0];
         self.walls = counts[1];
-        self.params.counts = [self.mobile, self.walls, 0, 0];
+        self.params.mobile = self.mobile;
+        self.params.walls = self.walls;
         buffer::write(gpu, &self.params_buf, &[self.params]);
         self.bind_subsets(gpu, st, nb, heat);
     }
@@ -392,7 +395,7 @@ impl FlowSolver {
         }
         gpu.queue.write_buffer(
             &heat.sim,
-            crate::heat::gpu_types::TARGET_TIME_OFFSET,
+            crate::state::clock::TARGET_TIME_OFFSET,
             bytemuck::bytes_of(&(target as f32)),
         );
         // Clear the halt and target flags; a pending rebuild was handled by the caller.

@@ -13,6 +13,7 @@ pub fn storage_init<T: Pod>(gpu: &Gpu, label: &str, data: &[T]) -> wgpu::Buffer 
     if data.is_empty() {
         return storage_zeroed(gpu, label, 16);
     }
+    gpu.note_storage(label, std::mem::size_of_val(data) as u64);
     gpu.device
         .create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(label),
@@ -23,9 +24,11 @@ pub fn storage_init<T: Pod>(gpu: &Gpu, label: &str, data: &[T]) -> wgpu::Buffer 
 
 /// A zero-filled storage buffer of `bytes` (at least 16: one element of any array type).
 pub fn storage_zeroed(gpu: &Gpu, label: &str, bytes: u64) -> wgpu::Buffer {
+    let size = bytes.max(16).next_multiple_of(4);
+    gpu.note_storage(label, size);
     gpu.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
-        size: bytes.max(16).next_multiple_of(4),
+        size,
         usage: STORAGE,
         mapped_at_creation: false,
     })

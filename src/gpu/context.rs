@@ -22,6 +22,9 @@ pub struct Gpu {
     /// Timestamp queries at pass boundaries are available.
     pub timestamps: bool,
     kernels: RefCell<HashMap<String, Rc<Kernel>>>,
+    /// bytes of the storage buffers made, by label (a buffer remade under its label replaces
+    /// its entry): what `ebweld check`'s estimate is tested against
+    storage: RefCell<HashMap<String, u64>>,
 }
 
 /// What `ebweld info` prints for one adapter.
@@ -173,6 +176,7 @@ impl Gpu {
             limits,
             timestamps,
             kernels: RefCell::default(),
+            storage: RefCell::default(),
         })
     }
 
@@ -196,6 +200,22 @@ impl Gpu {
     }
 
     /// Waits until all submitted work is done.
+    pub(crate) fn note_storage(&self, label: &str, bytes: u64) {
+        self.storage.borrow_mut().insert(label.to_owned(), bytes);
+    }
+
+    /// Bytes of storage buffers now held, by label (see the field).
+    pub fn storage_bytes(&self) -> Vec<(String, u64)> {
+        let mut v: Vec<_> = self
+            .storage
+            .borrow()
+            .iter()
+            .map(|(k, v)| (k.clone(), *v))
+            .collect();
+        v.sort();
+        v
+    }
+
     pub fn wait(&self) {
         let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
     }

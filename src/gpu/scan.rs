@@ -106,6 +106,11 @@ impl Scan {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(super::ScanParams, "scan_blocks", "ScanParams", [n]);
+        crate::assert_wgsl_layout!(
+            super::ScanParams,
+            "scan_blocks",
+            "ScanParams",
+            [n, _pad0, _pad1, _pad2]
+        );
     }
 }

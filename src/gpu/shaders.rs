@@ -2,76 +2,14 @@
 //!
 //! A stage file may start with lines `#import NAME`; each pulls in `shaders/shared/NAME.wgsl`
 //! once, in the order written (shared files may import others). The composer also prepends the
-//! constants that Rust and WGSL must agree on, so they are written only here.
+//! constants that Rust and WGSL must agree on (dispatch sizes here, flags and modes from
+//! `shared_constants`), so they are written only in Rust.
 
 use super::dispatch::{REDUCE_SPAN, REDUCE_WORKGROUP_SIZE, WORKGROUP_SIZE};
 
-macro_rules! sources {
-    ($($name:literal),* $(,)?) => {
-        &[$(($name, include_str!(concat!("../../shaders/", $name, ".wgsl")))),*]
-    };
-}
-
-/// (name, source) of every stage and shared file; names are paths under `shaders/`.
-pub const SOURCES: &[(&str, &str)] = sources![
-    "shared/params",
-    "shared/index",
-    "shared/cells",
-    "shared/kernel",
-    "shared/scan",
-    "shared/chunk",
-    "shared/flags",
-    "shared/material",
-    "shared/reduce",
-    "shared/fold",
-    "shared/kahan",
-    "shared/cone",
-    "shared/heat",
-    "shared/solver",
-    "shared/correction",
-    "shared/flow",
-    "scan_blocks",
-    "scan_add",
-    "cells_count",
-    "cells_scatter",
-    "cells_sort_within",
-    "gather",
-    "neighbours",
-    "density_list",
-    "probes",
-    "slice",
-    "heat_moments",
-    "heat_geometry",
-    "heat_state",
-    "heat_coefficients",
-    "beam_share",
-    "heat_ledger",
-    "heat_update",
-    "heat_exchange",
-    "heat_error",
-    "heat_finish",
-    "audit",
-    "cg_init",
-    "cg_reduce",
-    "cg_spmv",
-    "cg_dot",
-    "cg_update",
-    "cg_direction",
-    "jacobi_sweep",
-    "jacobi_norm",
-    "phase",
-    "flow_eos",
-    "flow_density",
-    "flow_forces",
-    "flow_wall_pressure",
-    "flow_near",
-    "flow_mark",
-    "flow_scatter",
-    "flow_dt",
-    "flow_clock",
-    "flow_predict",
-    "flow_correct",
-];
+/// (name, source) of every stage and shared file, found in `shaders/` by build.rs; names are
+/// paths under `shaders/` without `.wgsl`.
+pub const SOURCES: &[(&str, &str)] = include!(concat!(env!("OUT_DIR"), "/shader_sources.rs"));
 
 fn source(name: &str) -> Option<&'static str> {
     SOURCES.iter().find(|(n, _)| *n == name).map(|(_, s)| *s)
@@ -82,6 +20,7 @@ pub fn compose(stage: &str) -> String {
     let mut out = format!(
         "// composed by ebweld from shaders/{stage}.wgsl\nconst WG: u32 = {WORKGROUP_SIZE}u;\nconst RWG: u32 = {REDUCE_WORKGROUP_SIZE}u;\nconst RSPAN: u32 = {REDUCE_SPAN}u;\n"
     );
+    out.push_str(&crate::shared_constants::wgsl_prelude());
     let mut seen = Vec::new();
     append(stage, &mut out, &mut seen);
     out

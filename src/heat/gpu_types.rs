@@ -62,11 +62,20 @@ pub fn materials_gpu(materials: &[Material]) -> (Vec<MaterialGpu>, Vec<[f32; 4]>
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
 pub struct HeatParams {
-    pub beam_origin: [f32; 4],
-    pub beam: [f32; 4],
-    pub beam_stop: [f32; 4],
-    pub solver: [f32; 4],
-    pub options: [u32; 4],
+    pub beam_start: [f32; 3],
+    pub beam_depth: f32,
+    pub beam_speed: f32,
+    pub beam_radius: f32,
+    pub beam_power: f32,
+    pub beam_on: u32,
+    pub beam_stop_x: f32,
+    pub beam_stop_time: f32,
+    pub tolerance2: f32,
+    pub max_iterations: u32,
+    pub vapour_gas: u32,
+    pub owns_clock: u32,
+    pub void_transmits: u32,
+    pub _pad: u32,
 }
 
 #[repr(C)]
@@ -78,49 +87,6 @@ pub struct BodyBox {
     /// xyz: lattice spacing (m), the edges of each particle's cell
     pub spacing: [f32; 4],
 }
-
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
-pub struct SimState {
-    pub time: f32,
-    pub time_c: f32,
-    pub dt_heat: f32,
-    pub dt_flow: f32,
-    pub heat_elapsed: f32,
-    pub step: u32,
-    pub halt: u32,
-    pub beam_mass: f32,
-    pub beam_power: f32,
-    pub beam_x: f32,
-    pub peak_temperature: f32,
-    pub max_temperature: f32,
-    pub absorbed: [f32; 2],
-    pub transmitted: [f32; 2],
-    pub boundary: [f32; 2],
-    pub evaporated: [f32; 2],
-    pub evaporated_mass: [f32; 2],
-    pub dt_allowed: f32,
-    pub removed: u32,
-    pub target_time: f32,
-    pub flow_steps: u32,
-    pub kinetic: f32,
-    pub mobile: f32,
-    pub time_error: f32,
-    pub dt_heat_prev: f32,
-}
-
-impl SimState {
-    /// A Kahan pair's value.
-    pub fn value(pair: [f32; 2]) -> f64 {
-        pair[0] as f64 - pair[1] as f64
-    }
-}
-
-/// Byte offset of `dt_heat` in [`SimState`], for writing it alone.
-pub const DT_HEAT_OFFSET: u64 = std::mem::offset_of!(SimState, dt_heat) as u64;
-
-/// Byte offset of `target_time` in [`SimState`].
-pub const TARGET_TIME_OFFSET: u64 = std::mem::offset_of!(SimState, target_time) as u64;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
@@ -152,46 +118,29 @@ mod tests {
             HeatParams,
             "heat_coefficients",
             "HeatParams",
-            [beam_origin, beam, beam_stop, solver, options]
-        );
-        assert_wgsl_layout!(BodyBox, "heat_coefficients", "BodyBox", [min, max, spacing]);
-        assert_wgsl_layout!(
-            SimState,
-            "heat_ledger",
-            "SimState",
             [
-                time,
-                time_c,
-                dt_heat,
-                dt_flow,
-                heat_elapsed,
-                step,
-                halt,
-                beam_mass,
+                beam_start,
+                beam_depth,
+                beam_speed,
+                beam_radius,
                 beam_power,
-                beam_x,
-                peak_temperature,
-                max_temperature,
-                absorbed,
-                transmitted,
-                boundary,
-                evaporated,
-                evaporated_mass,
-                dt_allowed,
-                removed,
-                target_time,
-                flow_steps,
-                kinetic,
-                mobile,
-                time_error,
-                dt_heat_prev
+                beam_on,
+                beam_stop_x,
+                beam_stop_time,
+                tolerance2,
+                max_iterations,
+                vapour_gas,
+                owns_clock,
+                void_transmits,
+                _pad
             ]
         );
+        assert_wgsl_layout!(BodyBox, "heat_coefficients", "BodyBox", [min, max, spacing]);
         assert_wgsl_layout!(
             Solver,
             "cg_reduce",
             "Solver",
-            [rz, rr, rr0, alpha, beta, iter, done]
+            [rz, rr, rr0, alpha, beta, iter, done, _pad]
         );
     }
 }

@@ -2,10 +2,9 @@
 //! enthalpy form).
 
 pub mod gpu_types;
+pub mod params;
 pub mod solver;
-pub mod state;
 pub mod step_control;
 
 pub use solver::{HeatSolver, StepStats};
-pub use state::ParticleState;
 pub use step_control::StepControl;

@@ -7,11 +7,13 @@
 //! number of passes, and a step may cross a whole latent plateau. Passes repeat until T(H)
 //! agrees with the solved temperature to `PASS_TOLERANCE_K`.
 
-use super::gpu_types::{self, BodyBox, HeatParams, SimState, Solver};
-use super::state::ParticleState;
-use crate::case::{spec::BeamVoid, spec::HeatSolver as Kind, spec::Vapour, Case};
+use super::gpu_types::{self, Solver};
+pub use super::params::{body_boxes, heat_params};
+use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::neighbours::{list::PairBindings, Neighbours};
+use crate::shared_constants::{Ledger, Mode, PerMode, SolveReduce};
+use crate::state::{ParticleState, SimState};
 use bytemuck::bytes_of;
 use std::rc::Rc;
 
@@ -47,13 +49,13 @@ struct Kernels {
     state: Rc<Kernel>,
     coefficients: Rc<Kernel>,
     beam_share: Rc<Kernel>,
-    ledger: [Rc<Kernel>; 5],
+    ledger: PerMode<Ledger, Rc<Kernel>>,
     time_error: Rc<Kernel>,
     update: Rc<Kernel>,
     exchange: Rc<Kernel>,
     finish: Rc<Kernel>,
     cg_init: Rc<Kernel>,
-    cg_reduce: [Rc<Kernel>; 4],
+    cg_reduce: PerMode<SolveReduce, Rc<Kernel>>,
     spmv: Rc<Kernel>,
     dot: Rc<Kernel>,
     cg_update: Rc<Kernel>,
@@ -65,12 +67,12 @@ struct Kernels {
 struct Bound {
     state: Bindings,
     beam_share: Bindings,
-    ledger: [Bindings; 5],
+    ledger: PerMode<Ledger, Bindings>,
     time_error: Bindings,
     update: Bindings,
     finish: Bindings,
     cg_init: Bindings,
-    cg_reduce: [Bindings; 4],
+    cg_reduce: PerMode<SolveReduce, Bindings>,
     dot: Bindings,
     cg_update: Bindings,
     direction: Bindings,
@@ -119,73 +121,6 @@ pub struct HeatSolver {
     last_iterations: u32,
 }
 
-/// The heat parameters of a case (positions relative to the domain minimum).
-pub fn heat_params(case: &Case, owns_clock: bool) -> HeatParams {
-    let o = case.domain_min;
-    let n = &case.spec.numerics;
-    let mut p = HeatParams {
-        solver: [(n.tolerance * n.tolerance) as f32, 0.0, 0.0, 0.0],
-        options: [
-            n.max_iterations,
-            (case.spec.physics.vapour == Vapour::Gas) as u32,
-            owns_clock as u32,
-            case.beam().is_some_and(|b| b.void == BeamVoid::Transmit) as u32,
-        ],
-        beam_stop: [f32::MAX, f32::MAX, 0.0, 0.0],
-        ..Default::default()
-    };
-    if let Some(b) = case.beam() {
-        let surface = b.surface_z.unwrap_or_else(|| case.top());
-        p.beam_origin = [
-            (b.start[0] - o[0]) as f32,
-            (b.start[1] - o[1]) as f32,
-            (surface - o[2]) as f32,
-            b.depth as f32,
-        ];
-        p.beam = [
-            b.speed as f32,
-            b.spot_radius as f32,
-            (b.power * b.efficiency) as f32,
-            1.0,
-        ];
-        if let Some(x) = b.stop_x {
-            p.beam_stop[0] = (x - o[0]) as f32;
-        }
-        if let Some(t) = b.stop_time {
-            p.beam_stop[1] = t as f32;
-        }
-    }
-    p
-}
-
-/// Body boxes relative to the domain minimum; min.w = fixed temperature or -1.
-pub fn body_boxes(case: &Case) -> Vec<BodyBox> {
-    let o = case.domain_min;
-    case.bodies
-        .iter()
-        .map(|b| {
-            let rel = |v: [f64; 3]| [0, 1, 2].map(|a| (v[a] - o[a]) as f32);
-            let lo = rel(b.min);
-            let hi = rel(b.max);
-            BodyBox {
-                min: [
-                    lo[0],
-                    lo[1],
-                    lo[2],
-                    b.fixed_temperature.unwrap_or(-1.0) as f32,
-                ],
-                max: [hi[0], hi[1], hi[2], 0.0],
-                spacing: [
-                    b.spacing[0] as f32,
-                    b.spacing[1] as f32,
-                    b.spacing[2] as f32,
-                    0.0,
-                ],
-            }
-        })
-        .collect()
-}
-
 impl HeatSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32, owns_clock: bool) -> HeatSolver {
         let (mats, rows) = gpu_types::materials_gpu(&case.materials);
@@ -200,13 +135,17 @@ impl HeatSolver {
             state: gpu.kernel("heat_state", &[]),
             coefficients: gpu.kernel("heat_coefficients", &[]),
             beam_share: gpu.kernel("beam_share", &[]),
-            ledger: [0.0, 1.0, 2.0, 3.0, 4.0].map(|m| gpu.kernel("heat_ledger", &[("MODE", m)])),
+            ledger: PerMode::new(|m: Ledger| {
+                gpu.kernel("heat_ledger", &[("MODE", m.value() as f64)])
+            }),
             time_error: gpu.kernel("heat_error", &[]),
             update: gpu.kernel("heat_update", &[]),
             exchange: gpu.kernel("heat_exchange", &[]),
             finish: gpu.kernel("heat_finish", &[]),
             cg_init: gpu.kernel("cg_init", &[]),
-            cg_reduce: [0.0, 1.0, 2.0, 3.0].map(|m| gpu.kernel("cg_reduce", &[("MODE", m)])),
+            cg_reduce: PerMode::new(|m: SolveReduce| {
+                gpu.kernel("cg_reduce", &[("MODE", m.value() as f64)])
+            }),
             spmv: gpu.kernel("cg_spmv", &[]),
             dot: gpu.kernel("cg_dot", &[]),
             cg_update: gpu.kernel("cg_update", &[]),
@@ -303,23 +242,12 @@ impl HeatSolver {
         let b = Bound {
             state: one(&k.state),
             beam_share: one(&k.beam_share),
-            ledger: [
-                one(&k.ledger[0]),
-                one(&k.ledger[1]),
-                one(&k.ledger[2]),
-                one(&k.ledger[3]),
-                one(&k.ledger[4]),
-            ],
+            ledger: k.ledger.map(|k| one(k)),
             time_error: one(&k.time_error),
             update: one(&k.update),
             finish: one(&k.finish),
             cg_init: one(&k.cg_init),
-            cg_reduce: [
-                one(&k.cg_reduce[0]),
-                one(&k.cg_reduce[1]),
-                one(&k.cg_reduce[2]),
-                one(&k.cg_reduce[3]),
-            ],
+            cg_reduce: k.cg_reduce.map(|k| one(k)),
             dot: one(&k.dot),
             cg_update: one(&k.cg_update),
             direction: one(&k.direction),
@@ -377,8 +305,11 @@ impl HeatSolver {
 
     /// Sets the step length heat-only runs use (flow runs accumulate it on the GPU).
     pub fn set_dt(&self, gpu: &Gpu, dt: f64) {
-        gpu.queue
-            .write_buffer(&self.sim, gpu_types::DT_HEAT_OFFSET, bytes_of(&(dt as f32)));
+        gpu.queue.write_buffer(
+            &self.sim,
+            crate::state::clock::DT_HEAT_OFFSET,
+            bytes_of(&(dt as f32)),
+        );
     }
 
     /// Records one linear solve after `cg_init`'s inputs are ready; returns (iterations,
@@ -392,7 +323,11 @@ impl HeatSolver {
         {
             let b = self.b.as_ref().unwrap();
             rec.dispatch_reduce(&self.k.cg_init, &b.cg_init, self.n);
-            rec.dispatch_groups(&self.k.cg_reduce[0], &b.cg_reduce[0], (1, 1, 1));
+            rec.dispatch_groups(
+                &self.k.cg_reduce[SolveReduce::Start],
+                &b.cg_reduce[SolveReduce::Start],
+                (1, 1, 1),
+            );
         }
         let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
         let mut recorded = 0;
@@ -434,10 +369,18 @@ impl HeatSolver {
         {
             let b = self.b.as_ref().unwrap();
             if !self.owns_clock {
-                rec.dispatch_groups(&self.k.ledger[3], &b.ledger[3], (1, 1, 1));
+                rec.dispatch_groups(
+                    &self.k.ledger[Ledger::FlowTime],
+                    &b.ledger[Ledger::FlowTime],
+                    (1, 1, 1),
+                );
             }
             rec.dispatch_reduce(&self.k.beam_share, &b.beam_share, self.n);
-            rec.dispatch_groups(&self.k.ledger[0], &b.ledger[0], (1, 1, 1));
+            rec.dispatch_groups(
+                &self.k.ledger[Ledger::BeamIn],
+                &b.ledger[Ledger::BeamIn],
+                (1, 1, 1),
+            );
         }
         for pass in 0..self.max_passes {
             {
@@ -459,16 +402,28 @@ impl HeatSolver {
             stats.mismatch = parts.iter().map(|p| p[3]).fold(0.0, f32::max);
             rec = Recorder::new(gpu, timer);
             if stats.mismatch <= PASS_TOLERANCE_K || pass + 1 == self.max_passes {
-                rec.dispatch_groups(&self.k.ledger[1], &b.ledger[1], (1, 1, 1));
+                rec.dispatch_groups(
+                    &self.k.ledger[Ledger::Boundary],
+                    &b.ledger[Ledger::Boundary],
+                    (1, 1, 1),
+                );
                 b.exchange.record(&mut rec, &self.k.exchange);
                 break;
             }
         }
         let b = self.b.as_ref().unwrap();
         rec.dispatch_reduce(&self.k.time_error, &b.time_error, self.n);
-        rec.dispatch_groups(&self.k.ledger[4], &b.ledger[4], (1, 1, 1));
+        rec.dispatch_groups(
+            &self.k.ledger[Ledger::TimeError],
+            &b.ledger[Ledger::TimeError],
+            (1, 1, 1),
+        );
         rec.dispatch_reduce(&self.k.finish, &b.finish, self.n);
-        rec.dispatch_groups(&self.k.ledger[2], &b.ledger[2], (1, 1, 1));
+        rec.dispatch_groups(
+            &self.k.ledger[Ledger::AfterStep],
+            &b.ledger[Ledger::AfterStep],
+            (1, 1, 1),
+        );
         let bytes = std::mem::size_of::<SimState>() as u64;
         rec.copy(&self.sim, self.sim_staging.buffer(), bytes);
         rec.submit();
@@ -491,18 +446,26 @@ impl HeatSolver {
     ) -> f64 {
         self.refresh(gpu, st, nb);
         let mut never = heat_params(case, self.owns_clock);
-        never.solver[0] = 0.0;
-        never.options[0] = u32::MAX;
+        never.tolerance2 = 0.0;
+        never.max_iterations = u32::MAX;
         buffer::write(gpu, &self.heat_params, &[never]);
         let b = self.b.as_ref().unwrap();
         let k = &self.k;
         let mut rec = Recorder::new(gpu, None);
         rec.dispatch_reduce(&k.beam_share, &b.beam_share, self.n);
-        rec.dispatch_groups(&k.ledger[0], &b.ledger[0], (1, 1, 1));
+        rec.dispatch_groups(
+            &k.ledger[Ledger::BeamIn],
+            &b.ledger[Ledger::BeamIn],
+            (1, 1, 1),
+        );
         rec.dispatch(&k.state, &b.state, self.n);
         b.coefficients.record(&mut rec, &k.coefficients);
         rec.dispatch_reduce(&k.cg_init, &b.cg_init, self.n);
-        rec.dispatch_groups(&k.cg_reduce[0], &b.cg_reduce[0], (1, 1, 1));
+        rec.dispatch_groups(
+            &k.cg_reduce[SolveReduce::Start],
+            &b.cg_reduce[SolveReduce::Start],
+            (1, 1, 1),
+        );
         rec.copy(&self.solver, self.solver_staging.buffer(), 32);
         rec.submit();
         let s: Solver = self.solver_staging.read::<Solver>(gpu, 32)[0];
@@ -533,15 +496,27 @@ impl HeatSolver {
             Kind::Cg => {
                 b.spmv.record(rec, &k.spmv);
                 rec.dispatch_reduce(&k.dot, &b.dot, self.n);
-                rec.dispatch_groups(&k.cg_reduce[1], &b.cg_reduce[1], (1, 1, 1));
+                rec.dispatch_groups(
+                    &k.cg_reduce[SolveReduce::CgAlpha],
+                    &b.cg_reduce[SolveReduce::CgAlpha],
+                    (1, 1, 1),
+                );
                 rec.dispatch_reduce(&k.cg_update, &b.cg_update, self.n);
-                rec.dispatch_groups(&k.cg_reduce[2], &b.cg_reduce[2], (1, 1, 1));
+                rec.dispatch_groups(
+                    &k.cg_reduce[SolveReduce::CgBeta],
+                    &b.cg_reduce[SolveReduce::CgBeta],
+                    (1, 1, 1),
+                );
                 rec.dispatch(&k.direction, &b.direction, self.n);
             }
             Kind::Jacobi => {
                 b.jacobi_sweep.record(rec, &k.jacobi_sweep);
                 rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, self.n);
-                rec.dispatch_groups(&k.cg_reduce[3], &b.cg_reduce[3], (1, 1, 1));
+                rec.dispatch_groups(
+                    &k.cg_reduce[SolveReduce::JacobiNorm],
+                    &b.cg_reduce[SolveReduce::JacobiNorm],
+                    (1, 1, 1),
+                );
             }
         }
     }

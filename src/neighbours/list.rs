@@ -364,7 +364,7 @@ mod tests {
             super::ChunkParams,
             "density_list",
             "Chunk",
-            [first, count, base]
+            [first, count, base, _pad]
         );
     }
 }

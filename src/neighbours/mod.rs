@@ -3,6 +3,7 @@
 
 mod grid;
 pub mod list;
+pub mod params;
 mod sort;
 
 pub use grid::Grid;
@@ -10,7 +11,7 @@ pub use list::{Chunk, NeighbourList};
 pub use sort::CellSort;
 
 use crate::gpu::{buffer, Gpu, Recorder, Timer};
-use crate::params::Params;
+pub use params::Params;
 
 /// The cell sort and the neighbour list of one particle set, wired together.
 pub struct Neighbours {
@@ -58,7 +59,13 @@ impl Neighbours {
 /// Neighbours a particle in a full lattice of spacing h / 1.3 would have, with some margin: the
 /// first guess at the list's size.
 fn expected_neighbours(grid: &Grid, h: f64) -> u32 {
+    list_entries_per_particle(grid.radius, h)
+}
+
+/// The neighbour list's first capacity per particle for a search radius (the list grows when a
+/// build needs more); the memory estimate uses it too.
+pub fn list_entries_per_particle(radius: f64, h: f64) -> u32 {
     let dx = h / 1.3;
-    let r = grid.radius / dx;
+    let r = radius / dx;
     (4.2 * r * r * r * 1.1) as u32 + 8
 }

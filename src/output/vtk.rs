@@ -3,7 +3,7 @@
 //! temperature per particle. Evaporated particles are left out.
 
 use crate::error::{Error, Result};
-use crate::sim::Snapshot;
+use crate::state::Snapshot;
 use std::io::Write;
 use std::path::Path;
 

@@ -3,18 +3,18 @@
 pub mod outputs;
 pub mod probes;
 pub mod run;
-pub mod snapshot;
 pub mod summary;
 
 use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::flow::{BatchEnd, FlowFault, FlowSolver};
 use crate::gpu::{buffer, Gpu, Kernel, Recorder, Res, Timer};
-use crate::heat::{gpu_types::SimState, HeatSolver, ParticleState, StepControl, StepStats};
+use crate::heat::{HeatSolver, StepControl, StepStats};
 use crate::neighbours::{Grid, Neighbours};
-use crate::particles;
+use crate::state::lattice as particles;
+pub use crate::state::Snapshot;
+use crate::state::{ParticleState, SimState};
 pub use probes::Probes;
-pub use snapshot::Snapshot;
 use std::rc::Rc;
 
 /// What changed since the heat solver's geometry (surface correction, pair conductances) was

@@ -435,8 +435,6 @@ mod tests {
         assert!(e.monotone && !e.asymptotic && e.order.unwrap() < 0.0);
         // Oscillating answers give no order and a conservative error.
         let e = super::extrapolate(&[1.0, 1.2, 1.1], 2.0).unwrap();
-        assert!(
-            e.order.is_none() && !e.monotone && !e.asymptotic && (e.error - 0.6).abs() < 1e-12
-        );
+        assert!(e.order.is_none() && !e.monotone && !e.asymptotic && (e.error - 0.6).abs() < 1e-12);
     }
 }

@@ -2,7 +2,7 @@
 //! labelled with it, and the contour where the depth is 3/4 of the thickness (the seed's
 //! criterion) drawn between the cells' centres.
 
-use super::sweep::{Grid, Row};
+use super::grid::{Grid, Row};
 use crate::error::Result;
 use crate::output::canvas::{Canvas, Rgb, BLACK, WHITE};
 use crate::output::colormap;

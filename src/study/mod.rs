@@ -1,6 +1,7 @@
 //! Studies over a case: process maps (`sweep`) and regime tuning (`tune`).
 
 pub mod converge;
+pub mod grid;
 pub mod heatmap;
 pub mod keys;
 pub mod sweep;

@@ -2,64 +2,11 @@
 //! penetration depth. `--shard K/N` runs every N-th point from the K-th, so a job array
 //! (one job per shard) splits the map over machines; `--merge` joins the shards' CSVs.
 
+pub use super::grid::{Grid, Row};
 use super::{heatmap, keys, run_point, Point};
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use std::path::{Path, PathBuf};
-
-/// The varied keys and their values.
-#[derive(Debug, Clone)]
-pub struct Grid {
-    pub keys: Vec<String>,
-    pub values: Vec<Vec<f64>>,
-}
-
-impl Grid {
-    pub fn from_specs(specs: &[String]) -> Result<Grid> {
-        if specs.is_empty() {
-            return Err(Error::invalid("--vary", "give at least one KEY=LO:HI:N"));
-        }
-        let mut g = Grid {
-            keys: Vec::new(),
-            values: Vec::new(),
-        };
-        for s in specs {
-            let (k, lo, hi, n) = keys::parse_vary(s, true)?;
-            g.keys.push(k);
-            g.values.push(
-                (0..n)
-                    .map(|i| {
-                        if n == 1 {
-                            lo
-                        } else {
-                            lo + (hi - lo) * i as f64 / (n - 1) as f64
-                        }
-                    })
-                    .collect(),
-            );
-        }
-        Ok(g)
-    }
-
-    pub fn len(&self) -> usize {
-        self.values.iter().map(Vec::len).product()
-    }
-
-    pub fn is_empty(&self) -> bool {
-        self.len() == 0
-    }
-
-    /// Values of point `index` (the first key varies slowest).
-    pub fn point(&self, mut index: usize) -> Vec<f64> {
-        let mut v = vec![0.0; self.keys.len()];
-        for k in (0..self.keys.len()).rev() {
-            let n = self.values[k].len();
-            v[k] = self.values[k][index % n];
-            index /= n;
-        }
-        v
-    }
-}
 
 /// "K/N" with 1 <= K <= N.
 pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
@@ -170,15 +117,6 @@ pub fn sweep(
         heatmap::draw(grid, &read_points(&path)?, &out.join("sweep.png"))?;
     }
     Ok(path)
-}
-
-/// Rows of a sweep CSV: (point index, varied values, depth, achieved, thickness, the line).
-pub struct Row {
-    pub index: usize,
-    pub values: Vec<f64>,
-    pub depth: f64,
-    pub thickness: f64,
-    pub line: String,
 }
 
 pub fn read_points(path: &Path) -> Result<(String, Vec<Row>)> {

@@ -31,7 +31,7 @@ pub fn experiment(csv: &str) -> Vec<(f64, f64)> {
 }
 
 /// The front: the largest x of any water particle (m).
-pub fn front(snap: &crate::sim::Snapshot) -> f64 {
+pub fn front(snap: &crate::state::Snapshot) -> f64 {
     (0..snap.len())
         .filter(|&i| snap.body(i) == 0 && !snap.removed(i))
         .map(|i| snap.pos[i][0])

@@ -3,7 +3,7 @@
 //! and by `ebweld bench` (speed against error).
 
 use super::special::erfc;
-use crate::sim::Snapshot;
+use crate::state::Snapshot;
 
 /// alpha = k / (rho cp) = 50 / (8000 * 500) (m^2/s)
 pub const ALPHA: f64 = 1.25e-5;

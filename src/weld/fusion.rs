@@ -5,8 +5,8 @@
 //! particles, and converge as dx -> 0.
 
 use crate::case::Case;
-use crate::sim::Snapshot;
 use crate::sph::kernel;
+use crate::state::Snapshot;
 use std::collections::HashMap;
 
 /// Samples per particle spacing along a line or plane.

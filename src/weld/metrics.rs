@@ -8,7 +8,7 @@
 
 use super::fusion::{extent, fused_area, fused_extent, top_surface, FusionField};
 use crate::case::Case;
-use crate::sim::Snapshot;
+use crate::state::Snapshot;
 use serde::Serialize;
 
 #[derive(Debug, Clone, Serialize, Default)]

@@ -1,6 +1,6 @@
 //! Hydrostatic tank: a water column at rest in a box of solid particles.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
@@ -13,7 +13,7 @@ pub fn tank(dx: f64, w: f64, h: f64, end: f64, extra: &str) -> String {
 /// Pressure at the floor in the middle of the tank: a line fitted to the particle pressures of
 /// the central core (a fifth of the width away from the side walls, 15% of the depth away from
 /// the floor and the free surface), taken to z = 0.
-fn floor_pressure(snap: &ebweld::sim::Snapshot, w: f64, h: f64) -> (f64, f64) {
+fn floor_pressure(snap: &ebweld::state::Snapshot, w: f64, h: f64) -> (f64, f64) {
     let pts: Vec<(f64, f64)> = (0..snap.len())
         .filter(|&i| snap.body(i) == 0)
         .filter(|&i| {

@@ -1,9 +1,9 @@
 //! A readback of every particle, in the input order, for outputs and tests.
 
+use super::flags;
+use super::ParticleState;
 use crate::case::Case;
 use crate::gpu::{buffer, Gpu};
-use crate::heat::ParticleState;
-use crate::particles::flags;
 
 #[derive(Debug, Clone, Default)]
 pub struct Snapshot {

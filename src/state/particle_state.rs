@@ -1,8 +1,8 @@
 //! Per-particle GPU arrays shared by the solvers and the outputs.
 
+use super::ParticleSet;
 use crate::case::Case;
 use crate::gpu::{buffer, Gpu};
-use crate::particles::ParticleSet;
 
 pub struct ParticleState {
     pub n: u32,
@@ -36,9 +36,8 @@ pub struct ParticleState {
 impl ParticleState {
     pub fn upload(gpu: &Gpu, case: &Case, set: &ParticleSet) -> ParticleState {
         let n = set.len() as u32;
-        let material = |info: u32| {
-            &case.materials[(info >> crate::particles::flags::MATERIAL_SHIFT & 0xff) as usize]
-        };
+        let material =
+            |info: u32| &case.materials[(info >> super::flags::MATERIAL_SHIFT & 0xff) as usize];
         let h: Vec<[f32; 2]> = set
             .info
             .iter()

@@ -2,7 +2,7 @@
 //! carry the heat flux of the bulk material at steady state (the plain SPH Laplacian carries
 //! about 12% too little at h = 1.3 dx).
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;

@@ -1,7 +1,7 @@
 //! The beam: energy conservation in an adiabatic block, the moving line source in a thin plate
 //! against its exact solution, and a hard case at twenty times a nominal power.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;

@@ -1,7 +1,7 @@
 //! The GPU neighbour search against CPU references, and the GPU prefix scan against a CPU scan.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::{gpu, Rng};
 use ebweld::gpu::{buffer, scan::Scan, scan::ScanKernels, Gpu, Recorder};

@@ -1,7 +1,7 @@
 //! Stefan problem: a solid below its melting point, melted from a wall held above it; the melt
 //! front against Neumann's two-phase similarity solution, at two step sizes.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;

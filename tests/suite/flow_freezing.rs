@@ -1,6 +1,6 @@
 //! A liquid drop on a cold plate: it slumps, freezes from below, and once frozen stays put.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
@@ -59,7 +59,7 @@ fn frozen_drop_stops_and_stays_where_it_froze() {
     let mut sim =
         Simulation::new(&gpu, case::from_str(&drop_case(), "drop.toml").unwrap()).unwrap();
     let drop =
-        |s: &ebweld::sim::Snapshot| (0..s.len()).filter(|&i| s.body(i) == 0).collect::<Vec<_>>();
+        |s: &ebweld::state::Snapshot| (0..s.len()).filter(|&i| s.body(i) == 0).collect::<Vec<_>>();
     let mut t = 0.0;
     let mut frozen_at = None;
     let mut moved_while_liquid = 0.0f64;

@@ -4,7 +4,7 @@
 //! without it (the step length alone). The default must meet its tolerance, and the
 //! penetration must not change beyond one particle spacing.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
@@ -42,7 +42,7 @@ expected_velocity = 0.5
 
 /// Runs the weld to 0.04 s; `flow` on or off, a fixed heat step or the default.
 /// Returns the final snapshot, the fused count and the run's mean time-error estimate.
-fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::sim::Snapshot, u64, f64) {
+fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::state::Snapshot, u64, f64) {
     let gpu = common::gpu();
     let mut text = WELD.to_owned();
     if !flow {
@@ -79,7 +79,7 @@ fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::sim::Snapshot, u64, f64) {
 }
 
 /// Relative L2 difference of the temperature rise, outside the fusion zone of either run.
-fn difference(a: &ebweld::sim::Snapshot, b: &ebweld::sim::Snapshot) -> f64 {
+fn difference(a: &ebweld::state::Snapshot, b: &ebweld::state::Snapshot) -> f64 {
     let (mut num, mut den) = (0.0, 0.0);
     for i in 0..a.len() {
         if !(a.fused(i) || b.fused(i)) {
@@ -106,7 +106,7 @@ fn default_heat_steps_meet_their_time_error_with_and_without_flow() {
     let coupled = difference(&flow_ref, &flow_default);
     let alone = difference(&heat_ref, &heat_default);
     // Penetration: the deepest particle that has been liquid, below the top face (z = 0).
-    let depth = |s: &ebweld::sim::Snapshot| {
+    let depth = |s: &ebweld::state::Snapshot| {
         (0..s.len())
             .filter(|&i| s.fused(i))
             .map(|i| -s.pos[i][2])

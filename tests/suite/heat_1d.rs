@@ -1,7 +1,7 @@
 //! 1D transient conduction against the erfc solution: a bar whose end face is held at a fixed
 //! temperature, periodic (or free) side faces, constant properties.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;

@@ -1,6 +1,6 @@
 //! SPH density summation on the GPU against the exact lattice sum of the kernel (f64, CPU).
 
-mod common;
+use crate::common;
 
 use ebweld::gpu::{buffer, Recorder};
 use ebweld::neighbours::{Grid, Neighbours};

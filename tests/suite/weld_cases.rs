@@ -1,7 +1,7 @@
 //! The seed's two scenes at CI size, run as a user runs them (`ebweld run`), and the studies
 //! over them (`ebweld sweep`, `ebweld tune`).
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::output::plot::PALETTE;

@@ -1,13 +1,13 @@
 //! Dam break against Martin and Moyce's surge-front measurements, and a long run for stability.
 
-mod common;
+use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
 use ebweld::validation::dambreak;
 use std::io::Write;
 
-const DATA: &str = include_str!("data/dambreak_front.csv");
+const DATA: &str = include_str!("../data/dambreak_front.csv");
 
 fn surge_front(density: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
     let gpu = common::gpu();

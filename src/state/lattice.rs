@@ -2,24 +2,8 @@
 
 use crate::case::Case;
 
-/// Bits of a particle's `flags` word (WGSL: shaders/shared/flags.wgsl).
-pub mod flags {
-    /// held at its body's fixed temperature (Dirichlet boundary)
-    pub const FIXED: u32 = 1;
-    /// never moves or melts (walls)
-    pub const RIGID: u32 = 2;
-    /// has been liquid (fusion zone)
-    pub const FUSED: u32 = 4;
-    /// evaporated and removed from the simulation
-    pub const REMOVED: u32 = 8;
-    /// moves with the flow (liquid or gas)
-    pub const MOBILE: u32 = 16;
-    /// a solid particle with a moving neighbour (it carries a wall pressure)
-    pub const NEAR_LIQUID: u32 = 32;
-    /// the body index sits in bits 8..16, the material index in bits 16..24
-    pub const BODY_SHIFT: u32 = 8;
-    pub const MATERIAL_SHIFT: u32 = 16;
-}
+/// Bits of a particle's `info` word (shared with WGSL: crate::shared_constants).
+pub use crate::shared_constants::flags;
 
 /// Particles in input order (body by body, x fastest), positions relative to the domain minimum.
 #[derive(Debug, Clone, Default)]
@@ -67,7 +51,7 @@ pub fn fill(case: &Case) -> ParticleSet {
         let liquid = !(t0 < m.melting_temperature || b.rigid || b.fixed_temperature.is_some());
         let hydrostatic = liquid && case.spec.physics.flow && case.gravity;
         let c0 = crate::estimate::sound_speed(case);
-        let gamma = crate::flow::gpu_types::TAIT_GAMMA;
+        let gamma = crate::estimate::TAIT_GAMMA;
         let tait_b = m.liquid_density * c0 * c0 / gamma;
         let density_at = |z: f64| {
             if hydrostatic {

@@ -1,6 +1,6 @@
 //! `Params`, the uniform block every particle kernel reads (WGSL: shaders/shared/params.wgsl).
 
-use crate::neighbours::Grid;
+use super::Grid;
 use std::f64::consts::PI;
 
 #[repr(C)]

@@ -1,0 +1,143 @@
+//! `ebweld info` and `ebweld check`: what the machine offers and what a case will cost.
+
+use ebweld::{case, estimate, gpu::Gpu, Error};
+
+pub fn info(json: bool) -> Result<(), Error> {
+    let list = ebweld::gpu::context::list_adapters();
+    if json {
+        println!("{}", serde_json::to_string_pretty(&list).unwrap());
+        return Ok(());
+    }
+    if list.is_empty() {
+        return Err(Gpu::open(None).err().unwrap());
+    }
+    for (i, a) in list.iter().enumerate() {
+        println!(
+            "adapter {i}{}: {}",
+            if i == 0 { " (default)" } else { "" },
+            a.name
+        );
+        println!("  backend:                  {}", a.backend);
+        println!("  device type:              {}", a.device_type);
+        println!("  driver:                   {} {}", a.driver, a.driver_info);
+        println!(
+            "  max buffer size:          {} MiB",
+            a.max_buffer_size >> 20
+        );
+        println!(
+            "  max storage binding size: {} MiB",
+            a.max_storage_buffer_binding_size >> 20
+        );
+        println!(
+            "  workgroup size limits:    {:?}, {} invocations, {} per dimension, {} B shared",
+            a.max_compute_workgroup_size,
+            a.max_compute_invocations_per_workgroup,
+            a.max_compute_workgroups_per_dimension,
+            a.max_compute_workgroup_storage_size
+        );
+        println!(
+            "  storage buffers / stage:  {}",
+            a.max_storage_buffers_per_shader_stage
+        );
+        println!("  timestamp queries:        {}", a.timestamp_query);
+    }
+    Ok(())
+}
+
+pub fn check(path: &str) -> Result<(), Error> {
+    let c = case::load(path)?;
+    println!("{path}: valid");
+    if let Some(t) = &c.spec.title {
+        println!("  title: {t}");
+    }
+    let l = c.domain_length();
+    println!(
+        "  domain: {:.4} x {:.4} x {:.4} mm, periodic: {}",
+        l[0] * 1e3,
+        l[1] * 1e3,
+        l[2] * 1e3,
+        if c.spec.domain.periodic.is_empty() {
+            "none".to_owned()
+        } else {
+            c.spec.domain.periodic.join(", ")
+        }
+    );
+    println!(
+        "  dx = {:.4} mm, h = {:.4} mm ({} x dx)",
+        c.dx() * 1e3,
+        c.h * 1e3,
+        c.spec.numerics.h_over_dx
+    );
+    for b in &c.bodies {
+        let mut extra = String::new();
+        if let Some(t) = b.fixed_temperature {
+            extra += &format!(", held at {t} K");
+        }
+        if b.rigid {
+            extra += ", rigid";
+        }
+        println!(
+            "  {}: {} particles ({} x {} x {}), {}, {} K{}",
+            b.name,
+            b.particles(),
+            b.counts[0],
+            b.counts[1],
+            b.counts[2],
+            c.materials[b.material].name,
+            b.initial_temperature,
+            extra
+        );
+        let dev = b
+            .spacing
+            .iter()
+            .map(|s| (s / c.dx() - 1.0).abs())
+            .fold(0.0, f64::max);
+        if dev > 0.01 {
+            println!(
+                "    lattice spacing {:.4?} mm differs from dx by {:.1}% to fit the body",
+                b.spacing.map(|s| s * 1e3),
+                dev * 100.0
+            );
+        }
+    }
+    println!("  particles: {}", c.particles());
+    println!(
+        "  GPU memory estimate: {:.1} MiB",
+        estimate::gpu_memory_bytes(&c) as f64 / (1u64 << 20) as f64
+    );
+    let p = &c.spec.physics;
+    println!(
+        "  physics: conduction {}, flow {}, gravity {}, vapour {:?}",
+        p.conduction, p.flow, c.gravity, p.vapour
+    );
+    if p.conduction {
+        let dt = estimate::heat_dt(&c);
+        println!(
+            "  heat step: {:.4e} s, {} steps to {} s",
+            dt,
+            (c.spec.numerics.end_time / dt).ceil(),
+            c.spec.numerics.end_time
+        );
+    }
+    if p.flow {
+        let dt = estimate::flow_dt(&c);
+        println!(
+            "  flow step at rest: {:.4e} s (sound speed {:.3} m/s, Courant {}), ~{} steps",
+            dt,
+            estimate::sound_speed(&c),
+            c.spec.numerics.courant,
+            (c.spec.numerics.end_time / dt).ceil()
+        );
+    }
+    if let Some(b) = c.beam() {
+        println!(
+            "  beam: {} W x {} absorbed, {} mm/s, spot radius {} mm, depth {} mm",
+            b.power,
+            b.efficiency,
+            b.speed * 1e3,
+            b.spot_radius * 1e3,
+            b.depth * 1e3
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,136 @@
+//! `ebweld run` (a case, or the built-in default weld) and `ebweld bench`.
+
+use ebweld::{case, gpu::Gpu, Error};
+
+/// The built-in default weld, run when `ebweld run` is given no case.
+const DEFAULT_CASE: &str = include_str!("../../cases/iron_gap_ci.toml");
+
+pub fn run_case(
+    adapter: Option<&str>,
+    path: Option<String>,
+    out: String,
+    quiet: bool,
+    profile: bool,
+    set: &[String],
+) -> Result<(), Error> {
+    let (mut text, file) = match &path {
+        Some(p) => (
+            std::fs::read_to_string(p).map_err(|e| Error::Io {
+                path: p.clone(),
+                source: e,
+            })?,
+            p.clone(),
+        ),
+        None => {
+            eprintln!("no case given: running the built-in default weld (cases/iron_gap_ci.toml: the seed's joint gap closing, scaled)");
+            (DEFAULT_CASE.to_owned(), "cases/iron_gap_ci.toml".to_owned())
+        }
+    };
+    for kv in set {
+        let (key, value) = ebweld::study::keys::parse_set(kv)?;
+        text = ebweld::study::keys::set(&text, &key, value)?;
+    }
+    let c = case::from_str(&text, &file)?;
+    let gpu = Gpu::open(adapter)?;
+    if !quiet {
+        eprintln!(
+            "{}: {} particles on {}",
+            c.file,
+            c.particles(),
+            gpu.describe()
+        );
+    }
+    let opts = ebweld::sim::run::RunOptions {
+        out: out.clone().into(),
+        quiet,
+        profile,
+    };
+    let summary = ebweld::sim::run::run(&gpu, c, &opts)?;
+    print!(
+        "{}",
+        ebweld::sim::run::report(&summary, std::path::Path::new(&out))
+    );
+    Ok(())
+}
+
+pub fn bench(
+    adapter: Option<&str>,
+    json: Option<String>,
+    sizes: Option<Vec<u64>>,
+    out: &str,
+    only: Option<Vec<String>>,
+) -> Result<(), Error> {
+    let parts = ["neighbours", "heat", "accuracy", "flow"];
+    if let Some(o) = &only {
+        if let Some(bad) = o.iter().find(|p| !parts.contains(&p.as_str())) {
+            return Err(Error::invalid(
+                "--only",
+                format!("unknown part {bad:?}; parts are {}", parts.join(", ")),
+            ));
+        }
+    }
+    let wants = |p: &str| only.as_ref().is_none_or(|o| o.iter().any(|x| x == p));
+    let gpu = Gpu::open(adapter)?;
+    let sizes = sizes.unwrap_or_else(|| {
+        let mut s = vec![100_000, 1_000_000];
+        if gpu.info.device_type != wgpu::DeviceType::Cpu && gpu.limits.max_buffer_size >= 4 << 30 {
+            s.push(10_000_000);
+        }
+        s
+    });
+    let mut report = ebweld::bench::Report {
+        adapter: gpu.describe(),
+        rows: Vec::new(),
+        heat_accuracy: Vec::new(),
+    };
+    let progress = |s: &str| eprintln!("bench: {s}");
+    let software = gpu.info.device_type == wgpu::DeviceType::Cpu;
+    if wants("neighbours") {
+        ebweld::bench::neighbours(&gpu, &sizes, &mut report, &progress);
+        // The neighbour table first: it is the quick part.
+        print!("{}", report.table());
+    }
+    let first = report.rows.len();
+    if wants("heat") {
+        ebweld::bench::heat_iterations(&gpu, &sizes, &mut report, &progress)?;
+    }
+    let mut kernel_tables = String::new();
+    if wants("flow") {
+        // The 3D dam break at PySPH's spacing, and at about a million particles.
+        let steps = if software { 10 } else { 100 };
+        kernel_tables += &ebweld::bench::flow_step(&gpu, 0.02, steps, &mut report, &progress)?;
+        let big = if software { 3 } else { 50 };
+        kernel_tables += &ebweld::bench::flow_step(&gpu, 0.0103, big, &mut report, &progress)?;
+    }
+    if report.rows.len() > first {
+        let rest = ebweld::bench::Report {
+            adapter: report.adapter.clone(),
+            rows: report.rows[first..].to_vec(),
+            heat_accuracy: Vec::new(),
+        };
+        print!("{}", rest.table());
+    }
+    print!("{kernel_tables}");
+    if wants("accuracy") {
+        let resolutions: &[u32] = if software {
+            &[5, 10, 20]
+        } else {
+            &[5, 10, 20, 40]
+        };
+        report.heat_accuracy =
+            ebweld::bench::heat_accuracy(&gpu, resolutions, &[0.5, 2.0, 8.0], &progress)?;
+        print!("{}", ebweld::bench::accuracy_table(&report.heat_accuracy));
+        std::fs::create_dir_all(out).map_err(|e| Error::Io {
+            path: out.to_owned(),
+            source: e,
+        })?;
+        let plot = std::path::Path::new(out).join("heat_speed_error.png");
+        ebweld::bench::accuracy_plot(&report.heat_accuracy, &plot)?;
+        println!("plot: {}", plot.display());
+    }
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&report).unwrap();
+        std::fs::write(&path, text).map_err(|e| Error::Io { path, source: e })?;
+    }
+    Ok(())
+}
