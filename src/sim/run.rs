@@ -165,6 +165,93 @@ fn weld_row(t: f64, beam_x: f64, w: &crate::weld::WeldAnswers) -> String {
     )
 }
 
+impl Output {
+    /// Opens series.csv (and weld.csv for a case with a beam) in `dir`, headers written.
+    fn open(dir: &Path, has_beam: bool) -> Result<Output> {
+        let series_path = dir.join("series.csv");
+        let mut series =
+            std::fs::File::create(&series_path).map_err(|e| io_err(&series_path, e))?;
+        writeln!(series, "{SERIES_HEADER}").map_err(|e| io_err(&series_path, e))?;
+        let weld = if has_beam {
+            let path = dir.join("weld.csv");
+            let mut f = std::fs::File::create(&path).map_err(|e| io_err(&path, e))?;
+            writeln!(f, "{WELD_HEADER}").map_err(|e| io_err(&path, e))?;
+            Some((f, path))
+        } else {
+            None
+        };
+        Ok(Output {
+            series,
+            series_path,
+            weld,
+            frame: 0,
+            vtk_frames: Vec::new(),
+            depth: 0.0,
+            rows: Vec::new(),
+        })
+    }
+}
+
+/// The run's answers and costs at its end.
+fn summarise(gpu: &Gpu, sim: &Simulation, wall: f64, timer: Option<&Timer>) -> Summary {
+    let a = sim.audit(gpu);
+    let e = a.energy;
+    let snap = sim.snapshot(gpu);
+    let weld = sim
+        .beam_track()
+        .map(|b| crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j));
+    Summary {
+        case: sim.case.file.clone(),
+        title: sim.case.spec.title.clone(),
+        adapter: gpu.describe(),
+        particles: sim.particles(),
+        steps: sim.steps,
+        sim_time: sim.time,
+        wall_time: wall,
+        particle_steps_per_second: sim.particles() as f64 * sim.steps as f64 / wall,
+        peak_temperature: a.peak_temperature,
+        fused_particles: a.fused_particles,
+        weld,
+        energy: EnergySummary {
+            absorbed: e.absorbed_j,
+            transmitted: e.transmitted_j,
+            enthalpy_change: e.enthalpy_change_j,
+            boundary: e.boundary_j,
+            boundary_by_body: sim.boundary_by_body(gpu),
+            evaporated: e.evaporated_j,
+            evaporated_mass: e.evaporated_mass_kg,
+            balance_rel_error: e.balance_rel_error,
+        },
+        heat: HeatSummary {
+            solver: format!("{:?}", sim.case.spec.numerics.heat_solver).to_lowercase(),
+            iterations_total: sim.iterations_total,
+            iterations_max: sim.iterations_max,
+            steps: sim.heat_steps,
+            dt: sim.time / sim.heat_steps.max(1) as f64,
+            time_error: sim.control.summary(),
+        },
+        flow: sim.flow.as_ref().map(|_| FlowSummary {
+            sound_speed: crate::estimate::sound_speed(&sim.case),
+            dt: sim.last_dt,
+            dt_at_rest: crate::estimate::flow_dt(&sim.case),
+            dt_mean: sim.time / sim.flow_steps.max(1) as f64,
+            steps: sim.flow_steps,
+            neighbour_rebuilds: sim.rebuilds,
+            density: format!("{:?}", sim.case.spec.flow.density).to_lowercase(),
+            heat_steps: sim.heat_steps,
+        }),
+        probes: sim.probes.series.clone(),
+        kernel_seconds: timer.map(|timer| {
+            timer
+                .profile()
+                .kernels
+                .iter()
+                .map(|(k, v)| (k.clone(), v.1))
+                .collect()
+        }),
+    }
+}
+
 /// Runs a case to its end time, writing outputs under `opts.out`.
 pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     std::fs::create_dir_all(&opts.out).map_err(|e| io_err(&opts.out, e))?;
@@ -173,26 +260,7 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     let timer = Timer::new(gpu, opts.profile);
     let start = Instant::now();
     let mut sim = Simulation::new(gpu, case)?;
-    let series_path = opts.out.join("series.csv");
-    let mut series = std::fs::File::create(&series_path).map_err(|e| io_err(&series_path, e))?;
-    writeln!(series, "{SERIES_HEADER}").map_err(|e| io_err(&series_path, e))?;
-    let weld = if sim.case.beam().is_some() {
-        let path = opts.out.join("weld.csv");
-        let mut f = std::fs::File::create(&path).map_err(|e| io_err(&path, e))?;
-        writeln!(f, "{WELD_HEADER}").map_err(|e| io_err(&path, e))?;
-        Some((f, path))
-    } else {
-        None
-    };
-    let mut out = Output {
-        series,
-        series_path,
-        weld,
-        frame: 0,
-        vtk_frames: Vec::new(),
-        depth: 0.0,
-        rows: Vec::new(),
-    };
+    let mut out = Output::open(&opts.out, sim.case.beam().is_some())?;
     let pb = progress_bar(opts.quiet, end);
     let mut next = interval.min(end);
     out.frame(gpu, &mut sim, &opts.out)?;
@@ -235,62 +303,7 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     }
     out.plot(&opts.out.join("series.png"))?;
     let wall = start.elapsed().as_secs_f64();
-    let a = sim.audit(gpu);
-    let e = a.energy;
-    let snap = sim.snapshot(gpu);
-    let weld = sim
-        .beam_track()
-        .map(|b| crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j));
-    let summary = Summary {
-        case: sim.case.file.clone(),
-        title: sim.case.spec.title.clone(),
-        adapter: gpu.describe(),
-        particles: sim.particles(),
-        steps: sim.steps,
-        sim_time: sim.time,
-        wall_time: wall,
-        particle_steps_per_second: sim.particles() as f64 * sim.steps as f64 / wall,
-        peak_temperature: a.peak_temperature,
-        fused_particles: a.fused_particles,
-        weld,
-        energy: EnergySummary {
-            absorbed: e.absorbed_j,
-            transmitted: e.transmitted_j,
-            enthalpy_change: e.enthalpy_change_j,
-            boundary: e.boundary_j,
-            boundary_by_body: sim.boundary_by_body(gpu),
-            evaporated: e.evaporated_j,
-            evaporated_mass: e.evaporated_mass_kg,
-            balance_rel_error: e.balance_rel_error,
-        },
-        heat: HeatSummary {
-            solver: format!("{:?}", sim.case.spec.numerics.heat_solver).to_lowercase(),
-            iterations_total: sim.iterations_total,
-            iterations_max: sim.iterations_max,
-            steps: sim.heat_steps,
-            dt: sim.time / sim.heat_steps.max(1) as f64,
-            time_error: sim.control.summary(),
-        },
-        flow: sim.flow.as_ref().map(|_| FlowSummary {
-            sound_speed: crate::estimate::sound_speed(&sim.case),
-            dt: sim.last_dt,
-            dt_at_rest: crate::estimate::flow_dt(&sim.case),
-            dt_mean: sim.time / sim.flow_steps.max(1) as f64,
-            steps: sim.flow_steps,
-            neighbour_rebuilds: sim.rebuilds,
-            density: format!("{:?}", sim.case.spec.flow.density).to_lowercase(),
-            heat_steps: sim.heat_steps,
-        }),
-        probes: sim.probes.series.clone(),
-        kernel_seconds: opts.profile.then(|| {
-            timer
-                .profile()
-                .kernels
-                .iter()
-                .map(|(k, v)| (k.clone(), v.1))
-                .collect()
-        }),
-    };
+    let summary = summarise(gpu, &sim, wall, opts.profile.then_some(&timer));
     let path = opts.out.join("summary.json");
     let text = serde_json::to_string_pretty(&summary).unwrap();
     std::fs::write(&path, text).map_err(|e| io_err(&path, e))?;
