@@ -112,12 +112,16 @@ pub fn check(path: &str) -> Result<(), Error> {
     );
     if p.conduction {
         let dt = estimate::heat_dt(&c);
-        println!(
-            "  heat step: {:.4e} s, {} steps to {} s",
-            dt,
-            (c.spec.numerics.end_time / dt).ceil(),
-            c.spec.numerics.end_time
-        );
+        let steps = (c.spec.numerics.end_time / dt).ceil();
+        let end = c.spec.numerics.end_time;
+        match c.spec.numerics.heat_dt {
+            Some(_) => println!("  heat step: {dt:.4e} s (heat_dt), {steps} steps to {end} s"),
+            None => println!(
+                "  heat step: at most {dt:.4e} s (stability and beam travel), so at least {steps} \
+                 steps to {end} s; within that, time_error = {} chooses each step",
+                c.spec.numerics.time_error
+            ),
+        }
     }
     if p.flow {
         let dt = estimate::flow_dt(&c);
