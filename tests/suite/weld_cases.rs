@@ -309,11 +309,11 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// a joint that lies between particle rows (tests/cases/narrow_cone.toml). Sampled at particle
 /// centres the cone held no centre below z = -L (1 - dx / 2R) and the depth moved 23% from dx to
 /// dx/2. Integrated over the cells (the deposit itself is exact to 2e-6: heat_beam) the depths
-/// are 2.168 and 2.343 mm, 7.5% apart, against the 5% this test asks. Most of what remains is
-/// the reading of the depth on the plane y = 0 between two rows: with the axis on a row the
-/// same plates give 2.307 and 2.400 mm (3.9%); the fusion field's linear (Shepard)
-/// interpolation cannot recover the curved pool bottom's maximum between rows dx apart. It
-/// stays a known failure until that interpolation is of higher order; run it with --ignored.
+/// are 2.168 and 2.343 mm, 7.5% apart, against the 5% this test asks. With the axis on a row
+/// the same plates give 2.307 and 2.400 mm (3.9%): between rows, each cell's exact share of a
+/// cone one spacing wide sits at its particle, dx/2 off the axis, and the coarse hot spot is
+/// shallower (reading the depth with a quadratic across the rows changes it by 1.5% only). It
+/// stays a known failure until the deposit carries its first moment; run it with --ignored.
 #[test]
 #[ignore = "known failure: 7.5% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
