@@ -8,7 +8,7 @@
 //! agrees with the solved temperature to `PASS_TOLERANCE_K`.
 
 use super::gpu_types::{self, Solver};
-pub use super::params::{body_boxes, heat_params};
+use super::params::{body_boxes, heat_params};
 use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::neighbours::{list::PairBindings, Neighbours};
@@ -16,6 +16,19 @@ use crate::shared_constants::{Ledger, Mode, PerMode, SolveReduce};
 use crate::state::{ParticleState, SimState};
 use bytemuck::bytes_of;
 use std::rc::Rc;
+
+mod benchmark;
+
+/// One workgroup of the `mode` pipeline of a kernel that runs in several modes (the ledger, the
+/// solver's reductions).
+fn one_group<M: Mode>(
+    rec: &mut Recorder,
+    kernels: &PerMode<M, Rc<Kernel>>,
+    bindings: &PerMode<M, Bindings>,
+    mode: M,
+) {
+    rec.dispatch_groups(&kernels[mode], &bindings[mode], (1, 1, 1));
+}
 
 /// Passes stop when T(H) and the solved temperature agree to this (K).
 pub const PASS_TOLERANCE_K: f32 = 0.01;
@@ -323,10 +336,11 @@ impl HeatSolver {
         {
             let b = self.b.as_ref().unwrap();
             rec.dispatch_reduce(&self.k.cg_init, &b.cg_init, self.n);
-            rec.dispatch_groups(
-                &self.k.cg_reduce[SolveReduce::Start],
-                &b.cg_reduce[SolveReduce::Start],
-                (1, 1, 1),
+            one_group(
+                &mut rec,
+                &self.k.cg_reduce,
+                &b.cg_reduce,
+                SolveReduce::Start,
             );
         }
         let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
@@ -369,18 +383,10 @@ impl HeatSolver {
         {
             let b = self.b.as_ref().unwrap();
             if !self.owns_clock {
-                rec.dispatch_groups(
-                    &self.k.ledger[Ledger::FlowTime],
-                    &b.ledger[Ledger::FlowTime],
-                    (1, 1, 1),
-                );
+                one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::FlowTime);
             }
             rec.dispatch_reduce(&self.k.beam_share, &b.beam_share, self.n);
-            rec.dispatch_groups(
-                &self.k.ledger[Ledger::BeamIn],
-                &b.ledger[Ledger::BeamIn],
-                (1, 1, 1),
-            );
+            one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::BeamIn);
         }
         for pass in 0..self.max_passes {
             {
@@ -402,28 +408,16 @@ impl HeatSolver {
             stats.mismatch = parts.iter().map(|p| p[3]).fold(0.0, f32::max);
             rec = Recorder::new(gpu, timer);
             if stats.mismatch <= PASS_TOLERANCE_K || pass + 1 == self.max_passes {
-                rec.dispatch_groups(
-                    &self.k.ledger[Ledger::Boundary],
-                    &b.ledger[Ledger::Boundary],
-                    (1, 1, 1),
-                );
+                one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::Boundary);
                 b.exchange.record(&mut rec, &self.k.exchange);
                 break;
             }
         }
         let b = self.b.as_ref().unwrap();
         rec.dispatch_reduce(&self.k.time_error, &b.time_error, self.n);
-        rec.dispatch_groups(
-            &self.k.ledger[Ledger::TimeError],
-            &b.ledger[Ledger::TimeError],
-            (1, 1, 1),
-        );
+        one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::TimeError);
         rec.dispatch_reduce(&self.k.finish, &b.finish, self.n);
-        rec.dispatch_groups(
-            &self.k.ledger[Ledger::AfterStep],
-            &b.ledger[Ledger::AfterStep],
-            (1, 1, 1),
-        );
+        one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::AfterStep);
         let bytes = std::mem::size_of::<SimState>() as u64;
         rec.copy(&self.sim, self.sim_staging.buffer(), bytes);
         rec.submit();
@@ -434,61 +428,6 @@ impl HeatSolver {
         stats
     }
 
-    /// Benchmark: sets up the current step's system, then times `iterations` iterations of the
-    /// configured linear solver (s), with the convergence test switched off so every one runs.
-    pub fn time_iterations(
-        &mut self,
-        gpu: &Gpu,
-        case: &Case,
-        st: &ParticleState,
-        nb: &Neighbours,
-        iterations: u32,
-    ) -> f64 {
-        self.refresh(gpu, st, nb);
-        let mut never = heat_params(case, self.owns_clock);
-        never.tolerance2 = 0.0;
-        never.max_iterations = u32::MAX;
-        buffer::write(gpu, &self.heat_params, &[never]);
-        let b = self.b.as_ref().unwrap();
-        let k = &self.k;
-        let mut rec = Recorder::new(gpu, None);
-        rec.dispatch_reduce(&k.beam_share, &b.beam_share, self.n);
-        rec.dispatch_groups(
-            &k.ledger[Ledger::BeamIn],
-            &b.ledger[Ledger::BeamIn],
-            (1, 1, 1),
-        );
-        rec.dispatch(&k.state, &b.state, self.n);
-        b.coefficients.record(&mut rec, &k.coefficients);
-        rec.dispatch_reduce(&k.cg_init, &b.cg_init, self.n);
-        rec.dispatch_groups(
-            &k.cg_reduce[SolveReduce::Start],
-            &b.cg_reduce[SolveReduce::Start],
-            (1, 1, 1),
-        );
-        rec.copy(&self.solver, self.solver_staging.buffer(), 32);
-        rec.submit();
-        let s: Solver = self.solver_staging.read::<Solver>(gpu, 32)[0];
-        assert!(
-            s.done == 0 && s.rr0 > 0.0,
-            "benchmark system is trivial: {s:?}"
-        );
-        let start = std::time::Instant::now();
-        let mut rec = Recorder::new(gpu, None);
-        for _ in 0..iterations {
-            self.record_iteration(&mut rec);
-        }
-        rec.submit();
-        gpu.wait();
-        let t = start.elapsed().as_secs_f64();
-        buffer::write(
-            gpu,
-            &self.heat_params,
-            &[heat_params(case, self.owns_clock)],
-        );
-        t
-    }
-
     fn record_iteration(&self, rec: &mut Recorder) {
         let b = self.b.as_ref().unwrap();
         let k = &self.k;
@@ -496,26 +435,19 @@ impl HeatSolver {
             Kind::Cg => {
                 b.spmv.record(rec, &k.spmv);
                 rec.dispatch_reduce(&k.dot, &b.dot, self.n);
-                rec.dispatch_groups(
-                    &k.cg_reduce[SolveReduce::CgAlpha],
-                    &b.cg_reduce[SolveReduce::CgAlpha],
-                    (1, 1, 1),
-                );
+                one_group(rec, &k.cg_reduce, &b.cg_reduce, SolveReduce::CgAlpha);
                 rec.dispatch_reduce(&k.cg_update, &b.cg_update, self.n);
-                rec.dispatch_groups(
-                    &k.cg_reduce[SolveReduce::CgBeta],
-                    &b.cg_reduce[SolveReduce::CgBeta],
-                    (1, 1, 1),
-                );
+                one_group(rec, &k.cg_reduce, &b.cg_reduce, SolveReduce::CgBeta);
                 rec.dispatch(&k.direction, &b.direction, self.n);
             }
             Kind::Jacobi => {
                 b.jacobi_sweep.record(rec, &k.jacobi_sweep);
                 rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, self.n);
-                rec.dispatch_groups(
-                    &k.cg_reduce[SolveReduce::JacobiNorm],
-                    &b.cg_reduce[SolveReduce::JacobiNorm],
-                    (1, 1, 1),
+                one_group(
+                    &mut *rec,
+                    &k.cg_reduce,
+                    &b.cg_reduce,
+                    SolveReduce::JacobiNorm,
                 );
             }
         }
