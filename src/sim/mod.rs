@@ -122,7 +122,7 @@ impl Simulation {
         let audit = gpu.kernel("audit", &[]);
         let audit_b = audit.bind(gpu, &pool);
         let sampler = crate::output::slices::Sampler::new(gpu, case.domain_min);
-        let case_ref = case.clone();
+        let control = StepControl::new(&case);
         let mut sim = Simulation {
             case,
             state,
@@ -144,7 +144,7 @@ impl Simulation {
             rebuilds: 0,
             last_heat: 0.0,
             heat_geometry: Geometry::Current,
-            control: StepControl::new(&case_ref),
+            control,
             removed: 0,
             removed_before_step: false,
         };
