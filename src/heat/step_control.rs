@@ -97,21 +97,16 @@ impl StepControl {
         self.dt_min = self.dt_min.min(dt);
         self.dt_max = self.dt_max.max(dt);
         self.steps += 1;
-        let estimate = estimate.unwrap_or(0.0);
-        if !(estimate > 0.0 && estimate.is_finite()) {
+        let Some(estimate) = estimate.filter(|e| *e > 0.0 && e.is_finite()) else {
             self.unestimated += 1;
-        }
-        if estimate > 0.0 && estimate.is_finite() {
-            self.max_estimate = self.max_estimate.max(estimate);
-            self.weighted += estimate * dt;
-            self.covered += dt;
-        }
+            return;
+        };
+        self.max_estimate = self.max_estimate.max(estimate);
+        self.weighted += estimate * dt;
+        self.covered += dt;
         let Some(tol) = self.tolerance else {
             return;
         };
-        if !(estimate > 0.0 && estimate.is_finite()) {
-            return;
-        }
         // The estimate grows like the step that was taken (which may have been cut short to
         // land on an output), so scale that one; change the plan by at most a factor two.
         let planned = self.next;
