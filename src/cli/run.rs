@@ -13,7 +13,7 @@ pub fn run_case(
     profile: bool,
     set: &[String],
 ) -> Result<(), Error> {
-    let (mut text, file) = match &path {
+    let (text, file) = match &path {
         Some(p) => (
             std::fs::read_to_string(p).map_err(|e| Error::Io {
                 path: p.clone(),
@@ -26,10 +26,7 @@ pub fn run_case(
             (DEFAULT_CASE.to_owned(), "cases/iron_gap_ci.toml".to_owned())
         }
     };
-    for kv in set {
-        let (key, value) = ebweld::study::keys::parse_set(kv)?;
-        text = ebweld::study::keys::set(&text, &key, value)?;
-    }
+    let text = ebweld::study::keys::apply_sets(text, set)?;
     let c = case::from_str(&text, &file)?;
     let gpu = Gpu::open(adapter)?;
     if !quiet {

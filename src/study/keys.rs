@@ -109,6 +109,15 @@ pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
     }
 }
 
+/// The case text with every "KEY=VALUE" of `sets` (as `--set` gives them) applied in order.
+pub fn apply_sets(mut text: String, sets: &[String]) -> Result<String> {
+    for kv in sets {
+        let (k, v) = parse_set(kv)?;
+        text = set(&text, &k, v)?;
+    }
+    Ok(text)
+}
+
 /// Parses "KEY=VALUE" (`--set`) into the key and its number.
 pub fn parse_set(kv: &str) -> Result<(String, f64)> {
     let (key, value) = kv

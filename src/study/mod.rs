@@ -15,15 +15,11 @@ use std::path::Path;
 
 /// The text of a case file with `sets` ("KEY=VALUE", as `--set` gives them) applied.
 pub fn case_text(path: &str, sets: &[String]) -> Result<String> {
-    let mut text = std::fs::read_to_string(path).map_err(|e| crate::Error::Io {
+    let text = std::fs::read_to_string(path).map_err(|e| crate::Error::Io {
         path: path.to_owned(),
         source: e,
     })?;
-    for kv in sets {
-        let (k, v) = keys::parse_set(kv)?;
-        text = keys::set(&text, &k, v)?;
-    }
-    Ok(text)
+    keys::apply_sets(text, sets)
 }
 
 /// The answers of one run of a case with some keys set.
