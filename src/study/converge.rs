@@ -13,7 +13,7 @@ use super::{keys, run_point, Point};
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::output::plot::{Plot, Series, PALETTE};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -34,7 +34,7 @@ const SAFETY_UNORDERED: f64 = 3.0;
 /// asymptotic range and an extrapolation with such an order would be wild.
 const ORDER_RANGE: (f64, f64) = (0.5, 4.0);
 
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Level {
     pub dx_m: f64,
     pub particles: u64,
@@ -368,6 +368,14 @@ pub fn converge(
     Ok(study)
 }
 
+/// What `merge` reads of a shard's converge.json.
+#[derive(Deserialize)]
+struct Part {
+    case: String,
+    ratio: f64,
+    levels: Vec<Level>,
+}
+
 /// Joins the levels of a sharded study (their converge.json files) and analyses them.
 pub fn merge(dirs: &[String], out: &Path) -> Result<Study> {
     let mut study: Option<Study> = None;
@@ -377,35 +385,17 @@ pub fn merge(dirs: &[String], out: &Path) -> Result<Study> {
             path: path.display().to_string(),
             source: e,
         })?;
-        let v: serde_json::Value = serde_json::from_str(&text)
+        let part: Part = serde_json::from_str(&text)
             .map_err(|e| Error::Other(format!("{}: {e}", path.display())))?;
-        let levels: Vec<Level> = v["levels"]
-            .as_array()
-            .ok_or_else(|| Error::Other(format!("{}: no levels", path.display())))?
-            .iter()
-            .map(|l| Level {
-                dx_m: l["dx_m"].as_f64().unwrap_or(f64::NAN),
-                particles: l["particles"].as_u64().unwrap_or(0),
-                wall_time_s: l["wall_time_s"].as_f64().unwrap_or(f64::NAN),
-                answers: l["answers"]
-                    .as_object()
-                    .map(|o| {
-                        o.iter()
-                            .filter_map(|(k, x)| x.as_f64().map(|x| (k.clone(), x)))
-                            .collect()
-                    })
-                    .unwrap_or_default(),
-            })
-            .collect();
         let s = study.get_or_insert_with(|| Study {
-            case: v["case"].as_str().unwrap_or("").to_owned(),
-            ratio: v["ratio"].as_f64().unwrap_or(f64::NAN),
+            case: part.case,
+            ratio: part.ratio,
             levels: Vec::new(),
             extrapolated: BTreeMap::new(),
             recommended_dx_m: None,
             target_error: None,
         });
-        s.levels.extend(levels);
+        s.levels.extend(part.levels);
     }
     let mut s = study.ok_or_else(|| Error::invalid("--merge", "give the shards' directories"))?;
     s.levels.sort_by(|a, b| b.dx_m.total_cmp(&a.dx_m));
