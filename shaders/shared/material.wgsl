@@ -52,22 +52,33 @@ fn solid_temperature(m: Material, h: f32) -> f32 {
     return last.x + (h - last.w) / last.y;
 }
 
-// Solid cp (x) and conductivity (y) at T: linear between rows, constant beyond.
-fn solid_props(m: Material, t: f32) -> vec2<f32> {
-    let first = material_rows[m.table.x];
-    if (t <= first.x) {
-        return first.yz;
+// Where T lies in the solid table: 0 at or below the first row, the row count past the last,
+// else the row k with row k-1 < T <= row k.
+fn solid_row(m: Material, t: f32) -> u32 {
+    if (t <= material_rows[m.table.x].x) {
+        return 0u;
     }
     let n = m.table.y;
     for (var k = 1u; k < n; k = k + 1u) {
-        let b = material_rows[m.table.x + k];
-        if (t <= b.x) {
-            let a = material_rows[m.table.x + k - 1u];
-            let u = (t - a.x) / (b.x - a.x);
-            return mix(a.yz, b.yz, u);
+        if (t <= material_rows[m.table.x + k].x) {
+            return k;
         }
     }
-    return material_rows[m.table.x + n - 1u].yz;
+    return n;
+}
+
+// Solid cp (x) and conductivity (y) at T: linear between rows, constant beyond.
+fn solid_props(m: Material, t: f32) -> vec2<f32> {
+    let k = solid_row(m, t);
+    if (k == 0u) {
+        return material_rows[m.table.x].yz;
+    }
+    if (k == m.table.y) {
+        return material_rows[m.table.x + k - 1u].yz;
+    }
+    let a = material_rows[m.table.x + k - 1u];
+    let b = material_rows[m.table.x + k];
+    return mix(a.yz, b.yz, (t - a.x) / (b.x - a.x));
 }
 
 fn temperature_of(m: Material, h: f32) -> f32 {
@@ -144,20 +155,17 @@ fn conductivity_piece(m: Material, t: f32) -> ChiPiece {
     if (t > m.melt.x) {
         return ChiPiece(m.melt.x, m.melt.y, m.melt.x, m.liquid.y, 0.0);
     }
-    let first = material_rows[m.table.x];
-    if (t <= first.x) {
+    let k = solid_row(m, t);
+    if (k == 0u) {
+        let first = material_rows[m.table.x];
         return ChiPiece(-3.4e38, first.x, first.x, first.z, 0.0);
     }
-    let n = m.table.y;
-    for (var k = 1u; k < n; k = k + 1u) {
-        let b = material_rows[m.table.x + k];
-        if (t <= b.x) {
-            let a = material_rows[m.table.x + k - 1u];
-            return ChiPiece(a.x, b.x, a.x, a.z, (b.z - a.z) / (b.x - a.x));
-        }
+    let a = material_rows[m.table.x + k - 1u];
+    if (k == m.table.y) {
+        return ChiPiece(a.x, m.melt.x, a.x, a.z, 0.0);
     }
-    let last = material_rows[m.table.x + n - 1u];
-    return ChiPiece(last.x, m.melt.x, last.x, last.z, 0.0);
+    let b = material_rows[m.table.x + k];
+    return ChiPiece(a.x, b.x, a.x, a.z, (b.z - a.z) / (b.x - a.x));
 }
 
 fn piece_value(p: ChiPiece, t: f32) -> f32 {
