@@ -23,9 +23,13 @@ pub enum Error {
     },
     #[error("GPU: {0}")]
     Gpu(String),
-    /// The simulation went numerically wrong.
+    /// The simulation went numerically wrong: a non-finite value, a particle out of the
+    /// domain, a solve that did not converge.
     #[error("numerical failure: {0}")]
     Numerical(String),
+    /// SIGINT or SIGTERM: the run stopped after its current step, outputs written.
+    #[error("interrupted at t = {time:.6e} s: {what}")]
+    Interrupted { time: f64, what: String },
     #[error("{0}")]
     Other(String),
 }
@@ -46,10 +50,15 @@ impl Error {
         }
     }
 
-    /// Exit status for the CLI: 2 for bad input, 1 otherwise.
+    /// Exit status for the CLI: 2 bad input, 3 a numerical fault, 4 the GPU device (none, out
+    /// of memory, a limit, lost), 130 interrupted, 1 anything else (an output that could not be
+    /// written).
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Invalid { .. } | Error::Many(_) => 2,
+            Error::Numerical(_) => 3,
+            Error::Gpu(_) => 4,
+            Error::Interrupted { .. } => 130,
             _ => 1,
         }
     }

@@ -4,6 +4,7 @@ pub mod locate;
 pub mod material;
 pub mod spec;
 mod validate;
+mod validate_cost;
 mod validate_material;
 
 pub use material::Material;
@@ -14,11 +15,26 @@ use crate::error::{Error, Result};
 
 /// Reads and validates a case file.
 pub fn load(path: &str) -> Result<Case> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::Io {
-        path: path.to_owned(),
-        source: e,
+    from_str(&read_text(path)?, path)
+}
+
+/// A case file's text. A file that cannot be read or is not UTF-8 text is bad input (exit 2),
+/// named with the byte where the text breaks.
+pub fn read_text(path: &str) -> Result<String> {
+    let bytes = std::fs::read(path).map_err(|e| Error::Invalid {
+        key: "case".into(),
+        reason: format!("cannot read {path}: {e}"),
+        line: None,
     })?;
-    from_str(&text, path)
+    String::from_utf8(bytes).map_err(|e| {
+        let at = e.utf8_error().valid_up_to();
+        let text = String::from_utf8_lossy(&e.as_bytes()[..at]).into_owned();
+        Error::Invalid {
+            key: "case".into(),
+            reason: format!("not a text file: invalid UTF-8 at byte {at}"),
+            line: Some((path.to_owned(), locate::line_of_offset(&text, at))),
+        }
+    })
 }
 
 /// Parses and validates case text; `file` names it in messages.

@@ -170,7 +170,15 @@ fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
             format!("must be <= 1, got {}", n.courant),
         );
     }
-    c.positive("numerics.end_time", n.end_time);
+    if c.positive("numerics.end_time", n.end_time) && n.end_time > MAX_END_TIME_S {
+        c.fail(
+            "numerics.end_time",
+            format!(
+                "must be <= {MAX_END_TIME_S} s (an hour of welding), got {:e}",
+                n.end_time
+            ),
+        );
+    }
     if c.positive("numerics.tolerance", n.tolerance) && n.tolerance >= 1.0 {
         c.fail(
             "numerics.tolerance",
@@ -233,8 +241,34 @@ fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     }
 }
 
-fn check_beam(c: &mut Checker, b: &spec::Beam) {
-    c.positive("beam.power", b.power);
+/// The longest simulated time a case may ask (s).
+pub const MAX_END_TIME_S: f64 = 3600.0;
+
+/// The most beam power a case may ask (W): ten times the largest electron-beam guns built.
+pub const MAX_BEAM_POWER_W: f64 = 1e7;
+
+fn check_beam(c: &mut Checker, b: &spec::Beam, dx: f64) {
+    if c.positive("beam.power", b.power) && b.power > MAX_BEAM_POWER_W {
+        c.fail(
+            "beam.power",
+            format!("must be <= {MAX_BEAM_POWER_W:e} W (ten times the largest electron-beam guns), got {:e}", b.power),
+        );
+    }
+    // A cone much narrower than a particle puts its power into one column of particles: the
+    // answers would say nothing about the cone.
+    if c.positive("beam.spot_radius", b.spot_radius)
+        && dx.is_finite()
+        && dx > 0.0
+        && b.spot_radius < 0.25 * dx
+    {
+        c.fail(
+            "beam.spot_radius",
+            format!(
+                "{} m is under a quarter of numerics.dx = {dx} m: the cone falls inside one particle; refine dx or widen the spot",
+                b.spot_radius
+            ),
+        );
+    }
     if c.positive("beam.efficiency", b.efficiency) && b.efficiency > 1.0 {
         c.fail(
             "beam.efficiency",
@@ -242,7 +276,6 @@ fn check_beam(c: &mut Checker, b: &spec::Beam) {
         );
     }
     c.non_negative("beam.speed", b.speed);
-    c.positive("beam.spot_radius", b.spot_radius);
     c.positive("beam.depth", b.depth);
     if b.stop_x.is_some() && b.stop_time.is_some() {
         c.fail("beam.stop_time", "give stop_x or stop_time, not both");
@@ -289,9 +322,15 @@ fn resolve_bodies(
                 ),
             );
         }
-        c.positive(&format!("{key}.initial_temperature"), b.initial_temperature);
+        let boiling = mat.map(|m| materials[m].boiling_temperature);
+        below_boiling(
+            c,
+            &format!("{key}.initial_temperature"),
+            b.initial_temperature,
+            boiling,
+        );
         if let Some(t) = b.fixed_temperature {
-            c.positive(&format!("{key}.fixed_temperature"), t);
+            below_boiling(c, &format!("{key}.fixed_temperature"), t, boiling);
         }
         if !finite || !check_box(c, &key, b.min, b.max) {
             continue;
@@ -341,6 +380,49 @@ fn resolve_bodies(
         }
     }
     bodies
+}
+
+/// Most spacings a domain may span along an axis, and most cells of its cell grid: beyond them
+/// the grid and the pictures' sampling outgrow any memory.
+pub const MAX_DOMAIN_SPACINGS: f64 = 1e5;
+pub const MAX_GRID_CELLS: f64 = 1e9;
+
+fn check_domain_size(c: &mut Checker, d: &spec::Domain, n: &spec::Numerics) {
+    let mut cells = 1.0;
+    for (a, axis) in AXES.iter().enumerate() {
+        let len = d.max[a] - d.min[a];
+        let spacings = len / n.dx;
+        if spacings > MAX_DOMAIN_SPACINGS {
+            c.fail(
+                "domain.max",
+                format!(
+                    "the domain spans {spacings:.3e} spacings along {} ({len} m at dx = {} m); at most {MAX_DOMAIN_SPACINGS:e}",
+                    axis, n.dx
+                ),
+            );
+            return;
+        }
+        cells *= (len / (2.0 * n.h_over_dx * n.dx)).floor().max(1.0);
+    }
+    if cells > MAX_GRID_CELLS {
+        c.fail(
+            "domain.max",
+            format!("the domain's cell grid would hold {cells:.3e} cells; at most {MAX_GRID_CELLS:e}: shrink the domain to the bodies"),
+        );
+    }
+}
+
+/// A body's temperature must be one its material's phases hold at rest: above 0 K and below
+/// boiling (vapour is what the beam makes, never a body's starting state).
+fn below_boiling(c: &mut Checker, key: &str, t: f64, boiling: Option<f64>) {
+    if c.positive(key, t) {
+        if let Some(tb) = boiling.filter(|&tb| t >= tb) {
+            c.fail(
+                key,
+                format!("{t} K is at or above the material's boiling temperature {tb} K: a body is solid or liquid"),
+            );
+        }
+    }
 }
 
 fn check_overlaps_and_probes(c: &mut Checker, spec: &CaseFile, bodies: &[Body], domain_ok: bool) {
@@ -428,10 +510,12 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
 
     let n = &spec.numerics;
-    check_numerics(&mut c, n);
+    if check_numerics(&mut c, n) && domain_ok && n.dx.is_finite() {
+        check_domain_size(&mut c, d, n);
+    }
     check_flow_and_outputs(&mut c, &spec);
     if let Some(b) = &spec.beam {
-        check_beam(&mut c, b);
+        check_beam(&mut c, b, n.dx);
     }
     let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
     check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
@@ -441,7 +525,7 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     let h = n.h_over_dx * n.dx;
     let gravity = spec.physics.gravity.unwrap_or(spec.physics.flow);
-    Ok(Case {
+    let case = Case {
         file: file.to_owned(),
         domain_min: d.min,
         domain_max: d.max,
@@ -451,5 +535,11 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
         h,
         gravity,
         spec,
-    })
+    };
+    // What a valid case would cost: refused when no answer would come in any sensible time.
+    super::validate_cost::check_cost(&mut c, &case);
+    if !c.errors.is_empty() {
+        return Err(c.into_error(text, file));
+    }
+    Ok(case)
 }

@@ -14,13 +14,7 @@ pub fn run_case(
     set: &[String],
 ) -> Result<(), Error> {
     let (text, file) = match &path {
-        Some(p) => (
-            std::fs::read_to_string(p).map_err(|e| Error::Io {
-                path: p.clone(),
-                source: e,
-            })?,
-            p.clone(),
-        ),
+        Some(p) => (ebweld::case::read_text(p)?, p.clone()),
         None => {
             eprintln!("no case given: running the built-in default weld (cases/iron_gap_ci.toml: the seed's joint gap closing, scaled)");
             (DEFAULT_CASE.to_owned(), "cases/iron_gap_ci.toml".to_owned())
@@ -127,7 +121,7 @@ pub fn bench(
     }
     if let Some(path) = json {
         let text = serde_json::to_string_pretty(&report).unwrap();
-        std::fs::write(&path, text).map_err(|e| Error::Io { path, source: e })?;
+        ebweld::output::write_atomic(std::path::Path::new(&path), text.as_bytes())?;
     }
     Ok(())
 }

@@ -34,6 +34,14 @@ fn segments(path: &str) -> Result<Vec<Seg>> {
 }
 
 /// The case text with the numeric key at `path` set to `value` (created if its table exists).
+/// Keys whose values are counts (integers in the case file).
+const INTEGER_KEYS: [&str; 4] = [
+    "max_iterations",
+    "nonlinear_passes",
+    "heat_every",
+    "image_width",
+];
+
 pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
     use toml_edit::{DocumentMut, Item, Value};
     let mut doc: DocumentMut = text
@@ -49,7 +57,12 @@ pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
                     Error::invalid(path, format!("{key:?} is not inside a table"))
                 })?;
                 if table.get(key).is_none() && k == last {
-                    table.insert(key, toml_edit::value(value));
+                    // A key the case leaves out takes the type the case file gives it.
+                    if INTEGER_KEYS.contains(&key.as_str()) && value.fract() == 0.0 {
+                        table.insert(key, toml_edit::value(value as i64));
+                    } else {
+                        table.insert(key, toml_edit::value(value));
+                    }
                     return Ok(doc.to_string());
                 }
                 table

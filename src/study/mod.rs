@@ -15,10 +15,7 @@ use std::path::Path;
 
 /// The text of a case file with `sets` ("KEY=VALUE", as `--set` gives them) applied.
 pub fn case_text(path: &str, sets: &[String]) -> Result<String> {
-    let text = std::fs::read_to_string(path).map_err(|e| crate::Error::Io {
-        path: path.to_owned(),
-        source: e,
-    })?;
+    let text = crate::case::read_text(path)?;
     keys::apply_sets(text, sets)
 }
 

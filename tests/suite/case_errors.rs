@@ -23,16 +23,21 @@ fn broken_cases_are_refused_with_the_key_named() {
         .map(|e| e.unwrap().path())
         .collect();
     files.sort();
-    assert!(files.len() >= 20, "expected the whole set of broken cases");
+    assert!(files.len() >= 50, "expected the whole set of broken cases");
+    // Files that cannot carry a first line saying what they break.
+    let named = [("empty.toml", "domain"), ("binary_garbage.toml", "case")];
     for f in files {
-        let text = std::fs::read_to_string(&f).unwrap();
-        let expect = text
-            .lines()
-            .next()
-            .and_then(|l| l.strip_prefix("# expect: "))
-            .unwrap_or_else(|| panic!("{}: first line must be '# expect: KEY'", f.display()))
-            .trim()
-            .to_owned();
+        let name = f.file_name().unwrap().to_string_lossy().into_owned();
+        let text = String::from_utf8_lossy(&std::fs::read(&f).unwrap()).into_owned();
+        let expect = named
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, k)| k.to_string())
+            .or_else(|| {
+                let l = text.lines().next()?;
+                Some(l.strip_prefix("# expect: ")?.trim().to_owned())
+            })
+            .unwrap_or_else(|| panic!("{}: first line must be '# expect: KEY'", f.display()));
         let (code, err) = check(&f);
         println!(
             "{}: exit {code}: {}",
@@ -62,8 +67,8 @@ fn the_valid_base_case_passes() {
 }
 
 #[test]
-fn a_missing_file_is_an_error_not_a_panic() {
+fn a_missing_file_is_bad_input_not_a_panic() {
     let (code, err) = check(std::path::Path::new("/nonexistent/case.toml"));
-    assert_eq!(code, 1);
+    assert_eq!(code, 2, "{err}");
     assert!(err.contains("/nonexistent/case.toml"));
 }
