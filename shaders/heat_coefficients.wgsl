@@ -22,6 +22,7 @@
 @group(0) @binding(8) var<storage, read> sim: SimState;
 @group(0) @binding(9) var<storage, read_write> system: array<vec4<f32>>;
 @group(0) @binding(10) var<storage, read> beam_share: array<f32>;
+@group(0) @binding(11) var<storage, read_write> guard: array<atomic<u32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 @group(1) @binding(2) var<storage, read_write> coef: array<f32>;
 @group(1) @binding(3) var<storage, read> geo: array<f32>;
@@ -82,5 +83,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     }
     let h = enthalpy[i];
     let rhs = -mass * (h.x - h.y) + dt * q + flux;
+    // The particle's own terms, before any neighbour's: where a non-finite value starts. (The
+    // solve spreads it to every particle within a step.)
+    if (!finite(h.x) || !finite(h.y) || !finite(q) || !finite(mass * ti.y)) {
+        atomicMin(&guard[0], i);
+    }
     system[i] = vec4<f32>(diag, rhs, g_fixed, gt_fixed);
 }

@@ -1,7 +1,8 @@
 // End of a heat step: temperatures from the final enthalpies, peak enthalpy, the fusion-zone
 // flag, and evaporation. With vapour = "remove" a particle past the end of boiling leaves;
 // partials book its energy above the initial state (x), its mass (y) and count it (z).
-// w: hottest particle that remains.
+// w: hottest particle that remains, or NOT_FINITE_MARK where an enthalpy or temperature is not a
+// finite number (the host stops the run and finds the particle).
 // The step's final H becomes the next step's starting value. Phases follow: molten particles
 // move, frozen ones stop.
 #import index
@@ -68,6 +69,9 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                 if (!has(inf, REMOVED)) {
                     peak[i] = max(peak[i], h);
                     c.w = t;
+                }
+                if (!finite(h) || !finite(t)) {
+                    c.w = NOT_FINITE_MARK;
                 }
             }
             v = combine(v, c);

@@ -22,6 +22,11 @@ pub mod flags {
     pub const MATERIAL_SHIFT: u32 = 16;
 }
 
+/// The hottest-particle partial of the end of a heat step reads this where an enthalpy or a
+/// temperature is not a finite number: above any temperature, and finite so that every max()
+/// keeps it.
+pub const NOT_FINITE_MARK: f32 = 3.0e38;
+
 /// A kernel that runs in several modes: one pipeline per mode (WGSL `override MODE`), each
 /// named by a variant; the WGSL side compares `MODE` with the emitted constants.
 pub trait Mode: Copy + 'static {
@@ -141,6 +146,9 @@ pub fn wgsl_prelude() -> String {
     for &(n, v) in Ledger::WGSL.iter().chain(SolveReduce::WGSL) {
         line(n, v);
     }
+    s.push_str(&format!(
+        "const NOT_FINITE_MARK: f32 = {NOT_FINITE_MARK:e};\n"
+    ));
     s
 }
 

@@ -6,5 +6,5 @@ pub mod params;
 pub mod solver;
 pub mod step_control;
 
-pub use solver::{HeatSolver, StepStats};
+pub use solver::{HeatSolver, StepStats, PASS_TOLERANCE_K};
 pub use step_control::StepControl;

@@ -51,6 +51,10 @@ pub struct StepStats {
     pub removed: u32,
     /// the step's length (s)
     pub dt: f32,
+    /// linear solves that stopped at `max_iterations` above the tolerance
+    pub unconverged_solves: u32,
+    /// hottest remaining particle after the step (K); NOT_FINITE_MARK when a value is not finite
+    pub max_temperature: f32,
 }
 
 struct Kernels {
@@ -105,6 +109,8 @@ pub struct HeatSolver {
     kind: Kind,
     max_iterations: u32,
     max_passes: u32,
+    /// the linear solve's relative tolerance, squared (as the GPU compares it)
+    tolerance2: f32,
     /// true when heat steps advance the clock (no flow)
     owns_clock: bool,
     pub sim: wgpu::Buffer,
@@ -121,6 +127,9 @@ pub struct HeatSolver {
     p: wgpu::Buffer,
     q: wgpu::Buffer,
     pub system: wgpu::Buffer,
+    /// the lowest slot whose own terms of the heat equation were not finite (u32::MAX: none;
+    /// heat_coefficients.wgsl), read only when a step went non-finite
+    pub guard: wgpu::Buffer,
     /// the beam's share of each particle this step (kg; beam_share.wgsl)
     pub beam_share: wgpu::Buffer,
     coef: wgpu::Buffer,
@@ -171,6 +180,7 @@ impl HeatSolver {
             kind: case.spec.numerics.heat_solver,
             max_iterations: case.spec.numerics.max_iterations,
             max_passes: case.spec.numerics.nonlinear_passes,
+            tolerance2: (case.spec.numerics.tolerance * case.spec.numerics.tolerance) as f32,
             owns_clock,
             sim,
             solver: buffer::storage_init(gpu, "solver", &[Solver::default()]),
@@ -186,6 +196,7 @@ impl HeatSolver {
             p: vec("cg p"),
             q: vec("cg q"),
             system: buffer::storage_zeroed(gpu, "heat system", n as u64 * 16),
+            guard: buffer::storage_init(gpu, "heat guard", &[u32::MAX]),
             beam_share: vec("beam share"),
             coef: buffer::storage_zeroed(gpu, "heat coef", 4),
             geo: buffer::storage_zeroed(gpu, "heat geo", 4),
@@ -216,6 +227,7 @@ impl HeatSolver {
             ("solver", (&self.solver).into()),
             ("partials", (&self.partials).into()),
             ("system", (&self.system).into()),
+            ("guard", (&self.guard).into()),
             ("beam_share", (&self.beam_share).into()),
             ("x", (&self.x).into()),
             ("r", (&self.r).into()),
@@ -332,7 +344,7 @@ impl HeatSolver {
         gpu: &'g Gpu,
         mut rec: Recorder<'g>,
         timer: Option<&'g Timer>,
-    ) -> (u32, f32) {
+    ) -> (u32, f32, bool) {
         {
             let b = self.b.as_ref().unwrap();
             rec.dispatch_reduce(&self.k.cg_init, &b.cg_init, self.n);
@@ -354,14 +366,17 @@ impl HeatSolver {
             rec.copy(&self.solver, self.solver_staging.buffer(), bytes);
             rec.submit();
             let s: Solver = self.solver_staging.read::<Solver>(gpu, bytes)[0];
-            let residual = if s.rr0 > 0.0 {
-                (s.rr / s.rr0).max(0.0).sqrt()
+            // NaN stays NaN: the caller must see it (f32::max would drop it).
+            let residual = if s.rr.is_nan() || s.rr0.is_nan() {
+                f32::NAN
+            } else if s.rr0 > 0.0 && s.rr >= 0.0 {
+                (s.rr / s.rr0).sqrt()
             } else {
                 0.0
             };
             if s.done != 0 || recorded >= self.max_iterations {
                 self.last_iterations = s.iter;
-                return (s.iter, residual);
+                return (s.iter, residual, s.rr <= self.tolerance2 * s.rr0);
             }
             batch = BATCH.min(self.max_iterations - recorded);
             rec = Recorder::new(gpu, timer);
@@ -370,6 +385,11 @@ impl HeatSolver {
 
     /// One heat step: of the length last given to `set_dt` when heat owns the clock, else over
     /// the flow time since the last heat step.
+    /// The residual of the last linear solve, per particle slot.
+    pub fn residual(&self) -> &wgpu::Buffer {
+        &self.r
+    }
+
     pub fn step<'g>(
         &mut self,
         gpu: &'g Gpu,
@@ -394,7 +414,8 @@ impl HeatSolver {
                 rec.dispatch(&self.k.state, &b.state, self.n);
                 b.coefficients.record(&mut rec, &self.k.coefficients);
             }
-            let (iters, residual) = self.solve(gpu, rec, timer);
+            let (iters, residual, converged) = self.solve(gpu, rec, timer);
+            stats.unconverged_solves += u32::from(!converged);
             stats.iterations += iters;
             stats.residual = residual;
             stats.passes = pass + 1;
@@ -405,7 +426,14 @@ impl HeatSolver {
             r2.copy(&self.partials, self.partial_staging.buffer(), bytes);
             r2.submit();
             let parts: Vec<[f32; 4]> = self.partial_staging.read(gpu, bytes);
-            stats.mismatch = parts.iter().map(|p| p[3]).fold(0.0, f32::max);
+            // A NaN mismatch must not fold away.
+            stats.mismatch = parts.iter().map(|p| p[3]).fold(0.0, |a, b| {
+                if a.is_nan() || b.is_nan() {
+                    f32::NAN
+                } else {
+                    a.max(b)
+                }
+            });
             rec = Recorder::new(gpu, timer);
             if stats.mismatch <= PASS_TOLERANCE_K || pass + 1 == self.max_passes {
                 one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::Boundary);
@@ -425,6 +453,7 @@ impl HeatSolver {
         stats.time_error = s.time_error;
         stats.removed = s.removed;
         stats.dt = s.dt_heat_prev;
+        stats.max_temperature = s.max_temperature;
         stats
     }
 

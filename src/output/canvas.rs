@@ -112,9 +112,12 @@ impl Canvas {
         for (i, p) in self.pixels.iter().enumerate() {
             img.put_pixel(i as u32 % self.width, i as u32 / self.width, image::Rgb(*p));
         }
-        img.save(path).map_err(|e| Error::Io {
-            path: path.display().to_string(),
-            source: std::io::Error::other(e.to_string()),
-        })
+        let mut png = std::io::Cursor::new(Vec::new());
+        img.write_to(&mut png, image::ImageFormat::Png)
+            .map_err(|e| Error::Io {
+                path: path.display().to_string(),
+                source: std::io::Error::other(e.to_string()),
+            })?;
+        super::write_atomic(path, png.get_ref())
     }
 }

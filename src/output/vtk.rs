@@ -2,9 +2,8 @@
 //! that ParaView and VisIt open: temperature, phase, velocity, density, pressure and peak
 //! temperature per particle. Evaporated particles are left out.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::state::Snapshot;
-use std::io::Write;
 use std::path::Path;
 
 /// Phase codes written to the `phase` array.
@@ -128,14 +127,7 @@ pub fn write(path: &Path, s: &Snapshot, t_boil: &[f64], time: f64) -> Result<()>
     let body: Vec<u8> = idx.iter().map(|&i| s.body(i) as u8).collect();
     x += &array("body", "UInt8", 1, &body);
     x += "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
-    let mut f = std::fs::File::create(path).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        source: e,
-    })?;
-    f.write_all(x.as_bytes()).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        source: e,
-    })
+    super::write_atomic(path, x.as_bytes())
 }
 
 #[cfg(test)]

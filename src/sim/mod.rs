@@ -1,5 +1,7 @@
 //! A simulation: the case's particles on the GPU, the solvers it needs, and its time loop.
 
+pub mod fault;
+pub mod interrupt;
 pub mod outputs;
 pub mod probes;
 pub mod run;
@@ -88,6 +90,12 @@ pub struct Simulation {
     removed: u32,
     /// the last heat step removed particles
     removed_before_step: bool,
+    /// what went wrong without stopping the run
+    pub warnings: fault::Warnings,
+    /// where the fault that stopped the run is (m)
+    fault_at: std::cell::Cell<Option<[f64; 3]>>,
+    /// a fault the tests inject (EBWELD_INJECT)
+    injection: Option<fault::Injection>,
 }
 
 impl Simulation {
@@ -147,6 +155,9 @@ impl Simulation {
             control,
             removed: 0,
             removed_before_step: false,
+            warnings: Default::default(),
+            fault_at: Default::default(),
+            injection: fault::Injection::from_env(),
         };
         sim.sample_probes(gpu);
         Ok(sim)
@@ -197,17 +208,45 @@ impl Simulation {
         self.iterations_total += s.iterations as u64;
         self.iterations_max = self.iterations_max.max(s.iterations);
         self.last_step = s;
-        if !s.mismatch.is_finite() || !s.residual.is_finite() {
-            return Err(Error::Numerical(format!(
-                "the heat solve produced a non-finite temperature at t = {:.6e} s (heat step {})",
-                self.time, self.heat_steps
-            )));
-        }
+        self.guard_heat_step(gpu, &s)?;
         Ok(s)
     }
 
+    /// The heat step's guards: a non-finite value anywhere, a linear solve stopped above its
+    /// tolerance, nonlinear passes far from agreeing stop the run; passes that ran out close to
+    /// agreeing are counted.
+    fn guard_heat_step(&mut self, gpu: &Gpu, s: &StepStats) -> Result<()> {
+        use fault::Kind;
+        if !s.mismatch.is_finite()
+            || !s.residual.is_finite()
+            || !s.max_temperature.is_finite()
+            || s.max_temperature >= crate::shared_constants::NOT_FINITE_MARK
+        {
+            return Err(self.fault_error(gpu, Kind::NotFinite, None));
+        }
+        if s.unconverged_solves > 0 {
+            let kind = Kind::SolveStalled {
+                iterations: self.case.spec.numerics.max_iterations,
+                residual: s.residual,
+            };
+            return Err(self.fault_error(gpu, kind, None));
+        }
+        if s.mismatch > crate::heat::PASS_TOLERANCE_K {
+            if s.mismatch > fault::PICARD_FAULT_K {
+                let kind = Kind::PicardStalled {
+                    mismatch: s.mismatch,
+                };
+                return Err(self.fault_error(gpu, kind, None));
+            }
+            self.warnings.picard_passes_exhausted += 1;
+            let m = s.mismatch as f64;
+            self.warnings.picard_mismatch_max_k = self.warnings.picard_mismatch_max_k.max(m);
+        }
+        Ok(())
+    }
+
     /// Steps until `t_end`, landing on it exactly; `each` is called after every heat step (or
-    /// batch of flow steps).
+    /// batch of flow steps). Returns early after SIGINT or SIGTERM.
     pub fn advance_to(
         &mut self,
         gpu: &Gpu,
@@ -223,8 +262,12 @@ impl Simulation {
             let left = t_end - self.time;
             // Split what is left evenly rather than leave a sliver of a step.
             let k = (left / dt * (1.0 - 1e-9)).ceil().max(1.0);
+            self.inject_due(gpu);
             self.step(gpu, left / k, timer)?;
             each(self);
+            if interrupt::received().is_some() {
+                break;
+            }
         }
         Ok(())
     }
@@ -247,6 +290,7 @@ impl Simulation {
                 t_end
             };
             let mut since_heat = 0u32;
+            self.inject_due(gpu);
             loop {
                 let flow = self.flow.as_mut().unwrap();
                 let max_steps = every.saturating_sub(since_heat).max(1);
@@ -292,6 +336,9 @@ impl Simulation {
             }
             self.sample_probes(gpu);
             each(self);
+            if interrupt::received().is_some() {
+                break;
+            }
         }
         Ok(())
     }
@@ -325,24 +372,13 @@ impl Simulation {
         Ok(())
     }
 
-    /// The error for a flow fault, with the particle's position.
+    /// The error for a fault the flow's audit found.
     fn fault(&self, gpu: &Gpu, f: FlowFault) -> Error {
-        let snap = self.snapshot(gpu);
-        let i = f.particle as usize;
-        let what = match f.code {
-            1 => "its velocity or density is not a finite number",
-            _ => "it left the domain",
+        let kind = match f.code {
+            1 => fault::Kind::NotFinite,
+            _ => fault::Kind::LeftDomain,
         };
-        let p = snap.pos.get(i).copied().unwrap_or([f64::NAN; 3]);
-        Error::Numerical(format!(
-            "particle {i} (body {}) at ({:.4}, {:.4}, {:.4}) mm near t = {:.6e} s, flow step {}: {what}",
-            snap.info.get(i).map(|v| (v >> particles::flags::BODY_SHIFT) & 0xff).unwrap_or(0),
-            p[0] * 1e3,
-            p[1] * 1e3,
-            p[2] * 1e3,
-            self.time,
-            self.flow_steps
-        ))
+        self.fault_error(gpu, kind, Some(f.particle as usize))
     }
 
     fn sample_probes(&mut self, gpu: &Gpu) {

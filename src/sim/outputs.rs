@@ -5,7 +5,6 @@ use crate::error::{Error, Result};
 use crate::gpu::Gpu;
 use crate::output::slices::{self, Caption, Plane};
 use crate::output::vtk;
-use std::io::Write;
 use std::path::{Path, PathBuf};
 
 fn io_err(path: &Path, e: std::io::Error) -> Error {
@@ -89,6 +88,7 @@ impl SeriesRow {
 pub fn planes(
     c: &crate::case::Case,
     beam: Option<&crate::weld::BeamTrack>,
+    through: Option<[f64; 3]>,
 ) -> [(&'static str, Plane); 3] {
     let dx = c.dx();
     let m = 2.0 * dx;
@@ -108,6 +108,7 @@ pub fn planes(
     let (bx, by) = beam.map_or((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), |b| {
         (b.now_x, b.y)
     });
+    let (bx, by) = through.map_or((bx, by), |p| (p[0], p[1]));
     let bx = bx.clamp(lo[0], hi[0]);
     let side = Plane {
         origin: [lo[0], by, lo[2]],
@@ -118,7 +119,7 @@ pub fn planes(
         u0: lo[0],
         v0: lo[2],
     };
-    let zt = top - 0.5 * dx;
+    let zt = through.map_or(top - 0.5 * dx, |p| p[2]);
     let top_plane = Plane {
         origin: [lo[0], lo[1], zt],
         u: [hi[0] - lo[0], 0.0, 0.0],
@@ -142,6 +143,27 @@ pub fn planes(
 
 /// Writes side, top, cross and phase pictures into `dir` with file names `<view><suffix>.png`.
 pub fn pictures(gpu: &Gpu, sim: &mut Simulation, dir: &Path, suffix: &str) -> Result<Vec<PathBuf>> {
+    pictures_at(gpu, sim, dir, suffix, None)
+}
+
+/// The three views through point `p` (m): where a fault started.
+pub fn pictures_through(
+    gpu: &Gpu,
+    sim: &mut Simulation,
+    dir: &Path,
+    suffix: &str,
+    p: [f64; 3],
+) -> Result<Vec<PathBuf>> {
+    pictures_at(gpu, sim, dir, suffix, Some(p))
+}
+
+fn pictures_at(
+    gpu: &Gpu,
+    sim: &mut Simulation,
+    dir: &Path,
+    suffix: &str,
+    through: Option<[f64; 3]>,
+) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
     let width = sim.case.spec.output.image_width;
     let c = &sim.case;
@@ -161,7 +183,7 @@ pub fn pictures(gpu: &Gpu, sim: &mut Simulation, dir: &Path, suffix: &str) -> Re
         format!("{view}, t = {time:.4} s{b}")
     };
     let mut out = Vec::new();
-    for (name, plane) in planes(&sim.case, beam.as_ref()) {
+    for (name, plane) in planes(&sim.case, beam.as_ref(), through) {
         let (w, h) = slices::grid_for(width, &plane);
         let px = sim.sample_plane(gpu, &plane, w, h);
         let beam_uv = beam.as_ref().map(|b| match name {
@@ -217,7 +239,6 @@ pub fn vtk_frame(sim: &Simulation, s: &Snapshot, dir: &Path, frame: usize) -> Re
 /// A ParaView collection of the VTK frames, with their times.
 pub fn vtk_collection(dir: &Path, frames: &[(f64, PathBuf)]) -> Result<()> {
     let path = dir.join("particles.pvd");
-    let mut f = std::fs::File::create(&path).map_err(|e| io_err(&path, e))?;
     let mut text = String::from(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n",
     );
@@ -226,5 +247,5 @@ pub fn vtk_collection(dir: &Path, frames: &[(f64, PathBuf)]) -> Result<()> {
         text += &format!("<DataSet timestep=\"{t:.9e}\" file=\"{name}\"/>\n");
     }
     text += "</Collection>\n</VTKFile>\n";
-    f.write_all(text.as_bytes()).map_err(|e| io_err(&path, e))
+    crate::output::write_atomic(&path, text.as_bytes())
 }

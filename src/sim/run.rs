@@ -7,7 +7,6 @@ use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::gpu::{Gpu, Timer};
 use crate::output::plot::{Plot, Series, PALETTE};
-use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -43,16 +42,19 @@ fn progress_bar(quiet: bool, end: f64) -> indicatif::ProgressBar {
     pb
 }
 
-/// Everything a run produces at one output time.
+/// Everything a run produces at one output time. The CSVs are kept whole and rewritten
+/// atomically at every row, so a reader (or a killed run) never sees half a file.
 struct Output {
-    series: std::fs::File,
+    series: String,
     series_path: PathBuf,
     /// the weld answers at every output (with a beam)
-    weld: Option<(std::fs::File, PathBuf)>,
+    weld: Option<(String, PathBuf)>,
     frame: usize,
     vtk_frames: Vec<(f64, PathBuf)>,
     /// melt depth at the last output (m), for the progress line
     depth: f64,
+    /// the weld answers at the last frame
+    weld_answers: Option<crate::weld::WeldAnswers>,
     rows: Vec<SeriesRow>,
 }
 
@@ -75,7 +77,9 @@ impl Output {
             dt: sim.last_dt,
             iterations: sim.last_step.iterations,
         };
-        writeln!(self.series, "{}", row.csv()).map_err(|e| io_err(&self.series_path, e))?;
+        self.series += &row.csv();
+        self.series.push('\n');
+        crate::output::write_atomic(&self.series_path, self.series.as_bytes())?;
         self.depth = pool.depth;
         self.rows.push(row);
         Ok(())
@@ -90,7 +94,10 @@ impl Output {
             let e = &a.energy;
             let w =
                 crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j);
-            writeln!(f, "{}", weld_row(sim.time, b.now_x, &w)).map_err(|e| io_err(path, e))?;
+            f.push_str(&weld_row(sim.time, b.now_x, &w));
+            f.push('\n');
+            crate::output::write_atomic(path, f.as_bytes())?;
+            self.weld_answers = Some(w);
         }
         let (slices, vtk) = (sim.case.spec.output.slices, sim.case.spec.output.vtk);
         if slices {
@@ -104,6 +111,7 @@ impl Output {
         if vtk {
             let p = outputs::vtk_frame(sim, &snap, &out.join("vtk"), self.frame)?;
             self.vtk_frames.push((sim.time, p));
+            outputs::vtk_collection(&out.join("vtk"), &self.vtk_frames)?;
         }
         self.frame += 1;
         Ok(())
@@ -169,13 +177,12 @@ impl Output {
     /// Opens series.csv (and weld.csv for a case with a beam) in `dir`, headers written.
     fn open(dir: &Path, has_beam: bool) -> Result<Output> {
         let series_path = dir.join("series.csv");
-        let mut series =
-            std::fs::File::create(&series_path).map_err(|e| io_err(&series_path, e))?;
-        writeln!(series, "{SERIES_HEADER}").map_err(|e| io_err(&series_path, e))?;
+        let series = format!("{SERIES_HEADER}\n");
+        crate::output::write_atomic(&series_path, series.as_bytes())?;
         let weld = if has_beam {
             let path = dir.join("weld.csv");
-            let mut f = std::fs::File::create(&path).map_err(|e| io_err(&path, e))?;
-            writeln!(f, "{WELD_HEADER}").map_err(|e| io_err(&path, e))?;
+            let f = format!("{WELD_HEADER}\n");
+            crate::output::write_atomic(&path, f.as_bytes())?;
             Some((f, path))
         } else {
             None
@@ -187,20 +194,30 @@ impl Output {
             frame: 0,
             vtk_frames: Vec::new(),
             depth: 0.0,
+            weld_answers: None,
             rows: Vec::new(),
         })
     }
 }
 
 /// The run's answers and costs at its end.
-fn summarise(gpu: &Gpu, sim: &Simulation, wall: f64, timer: Option<&Timer>) -> Summary {
+/// The summary at the last frame (its weld answers are the frame's): `complete` only at the end
+/// of a run; `error` what stopped it early.
+fn summary_at(
+    gpu: &Gpu,
+    sim: &Simulation,
+    out: &Output,
+    wall: f64,
+    timer: Option<&Timer>,
+    complete: bool,
+    error: Option<String>,
+) -> Summary {
     let a = sim.audit(gpu);
     let e = a.energy;
-    let snap = sim.snapshot(gpu);
-    let weld = sim
-        .beam_track()
-        .map(|b| crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j));
+    let weld = out.weld_answers.clone();
     Summary {
+        complete,
+        error,
         case: sim.case.file.clone(),
         title: sim.case.spec.title.clone(),
         adapter: gpu.describe(),
@@ -241,6 +258,7 @@ fn summarise(gpu: &Gpu, sim: &Simulation, wall: f64, timer: Option<&Timer>) -> S
             heat_steps: sim.heat_steps,
         }),
         probes: sim.probes.series.clone(),
+        warnings: sim.warnings,
         kernel_seconds: timer.map(|timer| {
             timer
                 .profile()
@@ -252,26 +270,72 @@ fn summarise(gpu: &Gpu, sim: &Simulation, wall: f64, timer: Option<&Timer>) -> S
     }
 }
 
-/// Runs a case to its end time, writing outputs under `opts.out`.
+fn write_summary(path: &Path, summary: &Summary) -> Result<()> {
+    let text = serde_json::to_string_pretty(summary).unwrap();
+    crate::output::write_atomic(path, text.as_bytes())
+}
+
+/// Runs a case to its end time, writing outputs under `opts.out`. summary.json is written at
+/// every output with `"complete": false`; a fault or a signal stops the run after writing
+/// what it has (and pictures through the faulty particle), and returns the error.
 pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     std::fs::create_dir_all(&opts.out).map_err(|e| io_err(&opts.out, e))?;
-    let end = case.spec.numerics.end_time;
-    let interval = case.output_interval();
+    super::interrupt::install();
     let timer = Timer::new(gpu, opts.profile);
     let start = Instant::now();
     let mut sim = Simulation::new(gpu, case)?;
     let mut out = Output::open(&opts.out, sim.case.beam().is_some())?;
+    let timer_ref = opts.profile.then_some(&timer);
+    let summary_path = opts.out.join("summary.json");
+    match time_loop(gpu, &mut sim, &mut out, opts, timer_ref, start) {
+        Ok(()) => {}
+        Err(e) => {
+            // What the run has so far, for the post-mortem; the first error is the one told.
+            let wall = start.elapsed().as_secs_f64();
+            let _ = out.frame(gpu, &mut sim, &opts.out);
+            if let Some(p) = sim.fault_position() {
+                let _ = outputs::pictures_through(gpu, &mut sim, &opts.out, "_fault", p);
+            }
+            let s = summary_at(gpu, &sim, &out, wall, timer_ref, false, Some(e.to_string()));
+            let _ = write_summary(&summary_path, &s);
+            return Err(e);
+        }
+    }
+    if sim.case.spec.output.slices {
+        outputs::pictures(gpu, &mut sim, &opts.out, "")?;
+    }
+    out.plot(&opts.out.join("series.png"))?;
+    let wall = start.elapsed().as_secs_f64();
+    let summary = summary_at(gpu, &sim, &out, wall, timer_ref, true, None);
+    write_summary(&summary_path, &summary)?;
+    if opts.profile && timer.enabled() {
+        eprint!("time per kernel:\n{}", timer.profile().table());
+    }
+    Ok(summary)
+}
+
+/// The steps from the start to the end time with every output on the way.
+fn time_loop(
+    gpu: &Gpu,
+    sim: &mut Simulation,
+    out: &mut Output,
+    opts: &RunOptions,
+    timer: Option<&Timer>,
+    start: Instant,
+) -> Result<()> {
+    let end = sim.case.spec.numerics.end_time;
+    let interval = sim.case.output_interval();
     let pb = progress_bar(opts.quiet, end);
     let mut next = interval.min(end);
-    out.frame(gpu, &mut sim, &opts.out)?;
-    let timer_ref = opts.profile.then_some(&timer);
+    let summary_path = opts.out.join("summary.json");
+    out.frame(gpu, sim, &opts.out)?;
     // Series rows after the first step past each series interval: the steps follow the frames
     // only, so how often the series is written does not change the answer.
     let every = sim.case.series_interval();
     let mut next_row = every;
     let mut row_error = None;
     loop {
-        sim.advance_to(gpu, next, timer_ref, &mut |s: &Simulation| {
+        sim.advance_to(gpu, next, timer, &mut |s: &Simulation| {
             if s.time >= next_row * (1.0 - 1e-9) && row_error.is_none() {
                 row_error = out.row(gpu, s).err();
                 next_row = (s.time / every).floor() * every + every;
@@ -288,29 +352,26 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
         if let Some(e) = row_error.take() {
             return Err(e);
         }
-        out.frame(gpu, &mut sim, &opts.out)?;
+        if let Some(sig) = super::interrupt::received() {
+            pb.finish_and_clear();
+            return Err(Error::Interrupted {
+                time: sim.time,
+                what: format!("{sig} received; the outputs so far are written"),
+            });
+        }
+        out.frame(gpu, sim, &opts.out)?;
         if next >= end * (1.0 - 1e-12) {
             break;
         }
+        let wall = start.elapsed().as_secs_f64();
+        write_summary(
+            &summary_path,
+            &summary_at(gpu, sim, out, wall, timer, false, None),
+        )?;
         next = (next + interval).min(end);
     }
     pb.finish_and_clear();
-    if sim.case.spec.output.slices {
-        outputs::pictures(gpu, &mut sim, &opts.out, "")?;
-    }
-    if !out.vtk_frames.is_empty() {
-        outputs::vtk_collection(&opts.out.join("vtk"), &out.vtk_frames)?;
-    }
-    out.plot(&opts.out.join("series.png"))?;
-    let wall = start.elapsed().as_secs_f64();
-    let summary = summarise(gpu, &sim, wall, opts.profile.then_some(&timer));
-    let path = opts.out.join("summary.json");
-    let text = serde_json::to_string_pretty(&summary).unwrap();
-    std::fs::write(&path, text).map_err(|e| io_err(&path, e))?;
-    if opts.profile && timer.enabled() {
-        eprint!("time per kernel:\n{}", timer.profile().table());
-    }
-    Ok(summary)
+    Ok(())
 }
 
 /// The short report printed at the end of a run.

@@ -69,6 +69,11 @@ pub struct FlowSummary {
 
 #[derive(Debug, Clone, Serialize)]
 pub struct Summary {
+    /// false while the run goes on (summary.json is written at every output), true at its end
+    pub complete: bool,
+    /// what stopped the run early (a fault, a signal)
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<String>,
     pub case: String,
     pub title: Option<String>,
     pub adapter: String,
@@ -91,6 +96,8 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub flow: Option<FlowSummary>,
     pub probes: Vec<ProbeSeries>,
+    /// what went wrong without stopping the run
+    pub warnings: super::fault::Warnings,
     /// GPU time per kernel (s), where the adapter has timestamp queries
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,

@@ -64,5 +64,7 @@ pub struct Row {
     pub values: Vec<f64>,
     pub depth: f64,
     pub thickness: f64,
+    /// 0: the point ran; else the exit status of its error
+    pub status: i32,
     pub line: String,
 }

@@ -32,11 +32,19 @@ pub fn draw(grid: &Grid, data: &(String, Vec<Row>), path: &Path) -> Result<()> {
             let d = depth(ix, iy);
             let x = left + ix as i64 * cw;
             let y = top + (ny - 1 - iy) as i64 * ch;
-            let col = colormap::color(d / dmax);
+            // A point that failed is grey and says so.
+            let (col, label) = if d.is_finite() {
+                (colormap::color(d / dmax), format!("{:.2} mm", d * 1e3))
+            } else {
+                ([150, 150, 150], "failed".to_owned())
+            };
             c.rect(x, y, cw, ch, col);
             c.frame(x, y, cw, ch, WHITE);
-            let label = format!("{:.2} mm", d * 1e3);
-            let tc = if d / dmax > 0.6 { BLACK } else { WHITE };
+            let tc = if d.is_finite() && d / dmax > 0.6 {
+                BLACK
+            } else {
+                WHITE
+            };
             c.text(
                 x + cw / 2 - Canvas::text_width(&label, 1) / 2,
                 y + ch / 2 - 4,

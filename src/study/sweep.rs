@@ -45,8 +45,33 @@ fn csv_row(index: usize, p: &Point) -> String {
     cols.join(",")
 }
 
+/// The columns after the answers: 0 and nothing for a point that ran, else the exit status its
+/// error gives and the error.
+pub const CSV_HEADER_STATUS: &str = "exit_status,error";
+
 fn header(keys: &[String]) -> String {
-    format!("point,{},{CSV_HEADER_ANSWERS}", keys.join(","))
+    format!(
+        "point,{},{CSV_HEADER_ANSWERS},{CSV_HEADER_STATUS}",
+        keys.join(",")
+    )
+}
+
+/// A point that failed: its values, empty answers, the exit status and the error on one line.
+fn failed_row(index: usize, values: &[f64], e: &Error) -> String {
+    let mut cols = vec![index.to_string()];
+    cols.extend(values.iter().map(|v| format!("{v:e}")));
+    cols.extend(CSV_HEADER_ANSWERS.split(',').map(|_| String::new()));
+    cols.push(e.exit_code().to_string());
+    cols.push(e.to_string().replace([',', '\n', '\r'], ";"));
+    cols.join(",")
+}
+
+/// Rows of an earlier run of the same sweep (same columns) that finished, by point index.
+fn finished_rows(path: &Path, head: &str) -> Vec<Row> {
+    match read_points(path) {
+        Ok((h, rows)) if h == head => rows.into_iter().filter(|r| r.status == 0).collect(),
+        _ => Vec::new(),
+    }
 }
 
 fn io(path: &Path, e: std::io::Error) -> Error {
@@ -68,33 +93,75 @@ pub fn sweep(
     progress: &dyn Fn(&str),
 ) -> Result<PathBuf> {
     let text = super::case_text(case_path, sets)?;
-    // Fail on a bad key before the first run, not in the middle.
+    // Fail on a bad case or a bad key before the first run, not in the middle; a point whose
+    // values the case refuses is recorded as failed and the map goes on.
+    crate::case::from_str(&text, case_path)?;
     let mut t = text.clone();
     for (k, v) in grid.keys.iter().zip(grid.point(0)) {
         t = keys::set(&t, k, v)?;
     }
-    crate::case::from_str(&t, case_path)?;
     std::fs::create_dir_all(out).map_err(|e| io(out, e))?;
     let (k, n) = shard.unwrap_or((1, 1));
     let mine: Vec<usize> = (0..grid.len()).filter(|i| i % n == k - 1).collect();
-    let mut rows = vec![header(&grid.keys)];
-    let mut points = Vec::new();
+    let name = match shard {
+        Some((k, n)) if n > 1 => format!("sweep_shard_{k}_of_{n}.csv"),
+        _ => "sweep.csv".to_owned(),
+    };
+    let path = out.join(name);
+    let head = header(&grid.keys);
+    // A re-run of the same command keeps the points that finished.
+    let before = finished_rows(&path, &head);
+    let mut rows = vec![head];
+    let mut failed = 0;
     for (done, &i) in mine.iter().enumerate() {
         let v = grid.point(i);
+        let same = |r: &&Row| {
+            r.index == i
+                && r.values.len() == v.len()
+                && r.values
+                    .iter()
+                    .zip(&v)
+                    .all(|(a, b)| (a - b).abs() <= 1e-9 * b.abs())
+        };
+        if let Some(r) = before.iter().find(same) {
+            progress(&format!(
+                "point {}/{}: finished before, kept",
+                done + 1,
+                mine.len()
+            ));
+            rows.push(r.line.clone());
+            continue;
+        }
         let label: Vec<String> = grid
             .keys
             .iter()
             .zip(&v)
             .map(|(k, v)| format!("{k} = {v}"))
             .collect();
-        let p = run_point(
+        let p = match run_point(
             gpu,
             &text,
             case_path,
             &grid.keys,
             &v,
             &out.join("runs").join(format!("point_{i:04}")),
-        )?;
+        ) {
+            Ok(p) => p,
+            // One failed point is recorded and the map goes on.
+            Err(e) => {
+                progress(&format!(
+                    "point {}/{} ({}): failed (exit {}): {e}",
+                    done + 1,
+                    mine.len(),
+                    label.join(", "),
+                    e.exit_code()
+                ));
+                failed += 1;
+                rows.push(failed_row(i, &v, &e));
+                crate::output::write_atomic(&path, (rows.join("\n") + "\n").as_bytes())?;
+                continue;
+            }
+        };
         progress(&format!(
             "point {}/{} ({}): penetration {:.3} mm{} in {:.1} s",
             done + 1,
@@ -104,17 +171,19 @@ pub fn sweep(
             if p.weld.achieved { " (achieved)" } else { "" },
             p.wall_s
         ));
-        rows.push(csv_row(i, &p));
-        points.push((i, p));
+        rows.push(csv_row(i, &p) + ",0,");
+        crate::output::write_atomic(&path, (rows.join("\n") + "\n").as_bytes())?;
     }
-    let name = match shard {
-        Some((k, n)) if n > 1 => format!("sweep_shard_{k}_of_{n}.csv"),
-        _ => "sweep.csv".to_owned(),
-    };
-    let path = out.join(name);
-    std::fs::write(&path, rows.join("\n") + "\n").map_err(|e| io(&path, e))?;
+    crate::output::write_atomic(&path, (rows.join("\n") + "\n").as_bytes())?;
     if shard.is_none_or(|(_, n)| n == 1) {
         heatmap::draw(grid, &read_points(&path)?, &out.join("sweep.png"))?;
+    }
+    if failed > 0 {
+        progress(&format!(
+            "{failed} of {} points failed: their rows in {} say why",
+            mine.len(),
+            path.display()
+        ));
     }
     Ok(path)
 }
@@ -125,17 +194,30 @@ pub fn read_points(path: &Path) -> Result<(String, Vec<Row>)> {
     let head = lines
         .next()
         .ok_or_else(|| Error::Other(format!("{}: empty", path.display())))?;
-    let nkeys = head.split(',').count() - 1 - CSV_HEADER_ANSWERS.split(',').count();
+    let fixed = 1 + CSV_HEADER_ANSWERS.split(',').count() + CSV_HEADER_STATUS.split(',').count();
+    let nkeys = head.split(',').count().checked_sub(fixed).ok_or_else(|| {
+        Error::Other(format!(
+            "{}: not a sweep CSV (columns: {head})",
+            path.display()
+        ))
+    })?;
     let mut rows = Vec::new();
     for l in lines.filter(|l| !l.trim().is_empty()) {
         let c: Vec<&str> = l.split(',').collect();
         let bad = || Error::Other(format!("{}: bad row {l:?}", path.display()));
+        if c.len() < fixed + nkeys {
+            return Err(bad());
+        }
         let num = |s: &str| s.parse::<f64>().map_err(|_| bad());
+        let status: i32 = c[fixed + nkeys - 2].parse().map_err(|_| bad())?;
+        // A failed point has no answers.
+        let answer = |s: &str| if status == 0 { num(s) } else { Ok(f64::NAN) };
         rows.push(Row {
             index: c[0].parse().map_err(|_| bad())?,
             values: c[1..=nkeys].iter().map(|s| num(s)).collect::<Result<_>>()?,
-            depth: num(c[1 + nkeys])?,
-            thickness: num(c[5 + nkeys])?,
+            depth: answer(c[1 + nkeys])?,
+            thickness: answer(c[5 + nkeys])?,
+            status,
             line: l.to_owned(),
         });
     }
@@ -181,7 +263,7 @@ pub fn merge(dirs: &[String], out: &Path) -> Result<PathBuf> {
     let text: Vec<String> = std::iter::once(head.clone())
         .chain(rows.iter().map(|r| r.line.clone()))
         .collect();
-    std::fs::write(&path, text.join("\n") + "\n").map_err(|e| io(&path, e))?;
+    crate::output::write_atomic(&path, (text.join("\n") + "\n").as_bytes())?;
     // The grid's values, recovered from the rows.
     let keys: Vec<String> = head
         .split(',')

@@ -118,10 +118,7 @@ pub fn tune(
         source: e,
     })?;
     let path = out.join("tune.csv");
-    std::fs::write(&path, csv).map_err(|e| Error::Io {
-        path: path.display().to_string(),
-        source: e,
-    })?;
+    crate::output::write_atomic(&path, csv.as_bytes())?;
     Ok(Tuned {
         value,
         depth,

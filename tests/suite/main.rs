@@ -5,6 +5,7 @@
 mod case_errors;
 mod common;
 mod density_lattice;
+mod faults;
 mod flow_dambreak;
 mod flow_freezing;
 mod flow_multirate;

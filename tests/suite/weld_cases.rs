@@ -118,7 +118,7 @@ fn no_gap_weld_penetrates_three_quarters_and_its_pictures_show_it() {
     // Frame 1 is at t = 0.15 s, with the beam on: the side view is hottest at the beam spot.
     let t = 0.15;
     let beam = beam_track(&c, t).unwrap();
-    let side = planes(&c, Some(&beam))[0].1.clone();
+    let side = planes(&c, Some(&beam), None)[0].1.clone();
     let img = image::open(out.join("slices/side_0001.png"))
         .unwrap()
         .to_rgb8();
