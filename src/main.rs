@@ -47,6 +47,10 @@ enum Command {
         /// Override a numeric case key, KEY=VALUE, e.g. numerics.dx=0.00025 (repeatable)
         #[arg(long)]
         set: Vec<String>,
+        /// Continue from the newest valid checkpoint in the output directory (the same case
+        /// and --set values)
+        #[arg(long)]
+        resume: bool,
     },
     /// A process map: one run per grid point of the varied keys, as CSV and a heat map
     Sweep {
@@ -155,7 +159,18 @@ fn run(cli: Cli) -> Result<(), Error> {
             quiet,
             profile,
             set,
-        } => run_case(cli.adapter.as_deref(), case, out, quiet, profile, &set),
+            resume,
+        } => run_case(
+            cli.adapter.as_deref(),
+            case,
+            out,
+            RunFlags {
+                quiet,
+                profile,
+                resume,
+            },
+            &set,
+        ),
         Command::Sweep {
             case,
             vary,

@@ -374,6 +374,16 @@ pub struct Output {
     /// width of the PNG slices (pixels)
     #[serde(default = "default_width")]
     pub image_width: u32,
+    /// simulated time between checkpoints (s); default: the output interval
+    #[serde(default)]
+    pub checkpoint_interval: Option<f64>,
+    /// wall time between checkpoints (minutes); 0: only by simulated time
+    #[serde(default = "default_checkpoint_wall")]
+    pub checkpoint_wall_minutes: f64,
+}
+
+fn default_checkpoint_wall() -> f64 {
+    10.0
 }
 
 fn default_width() -> u32 {
@@ -388,6 +398,8 @@ impl Default for Output {
             slices: true,
             vtk: false,
             image_width: default_width(),
+            checkpoint_interval: None,
+            checkpoint_wall_minutes: default_checkpoint_wall(),
         }
     }
 }

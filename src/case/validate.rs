@@ -79,6 +79,13 @@ impl Case {
             .interval
             .unwrap_or(self.spec.numerics.end_time / 10.0)
     }
+    /// Simulated time between checkpoints (s).
+    pub fn checkpoint_interval(&self) -> f64 {
+        self.spec
+            .output
+            .checkpoint_interval
+            .unwrap_or_else(|| self.output_interval())
+    }
     /// Interval between time-series rows (s): never longer than the output interval.
     pub fn series_interval(&self) -> f64 {
         let frames = self.output_interval();
@@ -233,6 +240,13 @@ fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     if let Some(i) = spec.output.series_interval {
         c.positive("output.series_interval", i);
     }
+    if let Some(i) = spec.output.checkpoint_interval {
+        c.positive("output.checkpoint_interval", i);
+    }
+    c.non_negative(
+        "output.checkpoint_wall_minutes",
+        spec.output.checkpoint_wall_minutes,
+    );
     if !(64..=8192).contains(&spec.output.image_width) {
         c.fail(
             "output.image_width",
@@ -323,14 +337,14 @@ fn resolve_bodies(
             );
         }
         let boiling = mat.map(|m| materials[m].boiling_temperature);
-        below_boiling(
+        temperature_in_range(
             c,
             &format!("{key}.initial_temperature"),
             b.initial_temperature,
             boiling,
         );
         if let Some(t) = b.fixed_temperature {
-            below_boiling(c, &format!("{key}.fixed_temperature"), t, boiling);
+            temperature_in_range(c, &format!("{key}.fixed_temperature"), t, boiling);
         }
         if !finite || !check_box(c, &key, b.min, b.max) {
             continue;
@@ -412,14 +426,20 @@ fn check_domain_size(c: &mut Checker, d: &spec::Domain, n: &spec::Numerics) {
     }
 }
 
-/// A body's temperature must be one its material's phases hold at rest: above 0 K and below
-/// boiling (vapour is what the beam makes, never a body's starting state).
-fn below_boiling(c: &mut Checker, key: &str, t: f64, boiling: Option<f64>) {
+/// How far past boiling a temperature may go: the gas phase's constant heat capacity means
+/// nothing beyond it (a body may start as hot vapour, which the beam would make).
+pub const MAX_TEMPERATURE_OVER_BOILING: f64 = 10.0;
+
+/// A body's temperature: above 0 K and within what the material's phases cover.
+fn temperature_in_range(c: &mut Checker, key: &str, t: f64, boiling: Option<f64>) {
     if c.positive(key, t) {
-        if let Some(tb) = boiling.filter(|&tb| t >= tb) {
+        if let Some(tb) = boiling.filter(|&tb| t > MAX_TEMPERATURE_OVER_BOILING * tb) {
             c.fail(
                 key,
-                format!("{t} K is at or above the material's boiling temperature {tb} K: a body is solid or liquid"),
+                format!(
+                    "{t:e} K is past {MAX_TEMPERATURE_OVER_BOILING} x the material's boiling \
+                     temperature ({tb} K), beyond what its phases describe"
+                ),
             );
         }
     }

@@ -5,14 +5,25 @@ use ebweld::{case, gpu::Gpu, Error};
 /// The built-in default weld, run when `ebweld run` is given no case.
 const DEFAULT_CASE: &str = include_str!("../../cases/iron_gap_ci.toml");
 
+/// The switches of `ebweld run`.
+pub struct RunFlags {
+    pub quiet: bool,
+    pub profile: bool,
+    pub resume: bool,
+}
+
 pub fn run_case(
     adapter: Option<&str>,
     path: Option<String>,
     out: String,
-    quiet: bool,
-    profile: bool,
+    flags: RunFlags,
     set: &[String],
 ) -> Result<(), Error> {
+    let RunFlags {
+        quiet,
+        profile,
+        resume,
+    } = flags;
     let (text, file) = match &path {
         Some(p) => (ebweld::case::read_text(p)?, p.clone()),
         None => {
@@ -33,6 +44,7 @@ pub fn run_case(
     }
     let opts = ebweld::sim::run::RunOptions {
         out: out.clone().into(),
+        resume,
         quiet,
         profile,
     };

@@ -36,7 +36,7 @@ pub const PASS_TOLERANCE_K: f32 = 0.01;
 /// CG/Jacobi iterations recorded per submission before the solver state is read back.
 const BATCH: u32 = 8;
 
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct StepStats {
     /// linear-solver iterations over all passes
     pub iterations: u32,
@@ -385,6 +385,14 @@ impl HeatSolver {
 
     /// One heat step: of the length last given to `set_dt` when heat owns the clock, else over
     /// the flow time since the last heat step.
+    /// Iterations of the last solve: the first batch of the next (a checkpoint keeps it).
+    pub fn last_iterations(&self) -> u32 {
+        self.last_iterations
+    }
+    pub fn set_last_iterations(&mut self, n: u32) {
+        self.last_iterations = n;
+    }
+
     /// The residual of the last linear solve, per particle slot.
     pub fn residual(&self) -> &wgpu::Buffer {
         &self.r

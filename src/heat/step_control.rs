@@ -40,7 +40,7 @@ pub struct TimeErrorSummary {
     pub steps: u64,
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct StepControl {
     tolerance: Option<f64>,
     /// the longest step the case allows (s)

@@ -15,7 +15,7 @@ use serde::Serialize;
 pub const PICARD_FAULT_K: f32 = 50.0;
 
 /// Warnings counted over a run (summary.json `warnings`).
-#[derive(Debug, Clone, Copy, Default, Serialize)]
+#[derive(Debug, Clone, Copy, Default, Serialize, serde::Deserialize)]
 pub struct Warnings {
     /// heat steps whose Picard passes ran out with T(H) and the solved T further apart than
     /// the pass tolerance (but within PICARD_FAULT_K)

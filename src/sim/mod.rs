@@ -1,5 +1,6 @@
 //! A simulation: the case's particles on the GPU, the solvers it needs, and its time loop.
 
+pub mod checkpoint;
 pub mod fault;
 pub mod interrupt;
 pub mod outputs;

@@ -15,7 +15,7 @@ fn io_err(path: &Path, e: std::io::Error) -> Error {
 }
 
 /// The melt pool now: extents of the particles that are liquid (m).
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct MeltPool {
     pub depth: f64,
     pub width: f64,
@@ -50,6 +50,7 @@ pub fn melt_pool(sim: &Simulation, s: &Snapshot) -> MeltPool {
 }
 
 /// One row of series.csv.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct SeriesRow {
     pub time: f64,
     pub beam_x: f64,

@@ -6,7 +6,7 @@ use serde::Serialize;
 use std::rc::Rc;
 
 /// A probe's time series, as summary.json holds it.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct ProbeSeries {
     pub name: String,
     /// (m)

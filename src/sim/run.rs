@@ -2,7 +2,7 @@
 
 use super::outputs::{self, SeriesRow, SERIES_HEADER};
 use super::summary::{EnergySummary, FlowSummary, HeatSummary, Summary};
-use super::Simulation;
+use super::{checkpoint, Simulation};
 use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::gpu::{Gpu, Timer};
@@ -12,6 +12,8 @@ use std::time::Instant;
 
 pub struct RunOptions {
     pub out: PathBuf,
+    /// continue from the newest valid checkpoint in `out`
+    pub resume: bool,
     /// no progress bar
     pub quiet: bool,
     /// time every kernel (timestamp queries) and report where the GPU time went
@@ -43,12 +45,17 @@ fn progress_bar(quiet: bool, end: f64) -> indicatif::ProgressBar {
 }
 
 /// Everything a run produces at one output time. The CSVs are kept whole and rewritten
-/// atomically at every row, so a reader (or a killed run) never sees half a file.
+/// atomically at every row, so a reader (or a killed run) never sees half a file; a checkpoint
+/// holds this whole, so a resumed run continues them without a duplicate or missing row.
+#[derive(serde::Serialize, serde::Deserialize)]
 struct Output {
     series: String,
+    #[serde(skip)]
     series_path: PathBuf,
     /// the weld answers at every output (with a beam)
-    weld: Option<(String, PathBuf)>,
+    weld: Option<String>,
+    #[serde(skip)]
+    weld_path: PathBuf,
     frame: usize,
     vtk_frames: Vec<(f64, PathBuf)>,
     /// melt depth at the last output (m), for the progress line
@@ -90,13 +97,13 @@ impl Output {
         self.row(gpu, sim)?;
         let a = sim.audit(gpu);
         let snap = sim.snapshot(gpu);
-        if let (Some((f, path)), Some(b)) = (&mut self.weld, sim.beam_track()) {
+        if let (Some(f), Some(b)) = (&mut self.weld, sim.beam_track()) {
             let e = &a.energy;
             let w =
                 crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j);
             f.push_str(&weld_row(sim.time, b.now_x, &w));
             f.push('\n');
-            crate::output::write_atomic(path, f.as_bytes())?;
+            crate::output::write_atomic(&self.weld_path, f.as_bytes())?;
             self.weld_answers = Some(w);
         }
         let (slices, vtk) = (sim.case.spec.output.slices, sim.case.spec.output.vtk);
@@ -179,11 +186,11 @@ impl Output {
         let series_path = dir.join("series.csv");
         let series = format!("{SERIES_HEADER}\n");
         crate::output::write_atomic(&series_path, series.as_bytes())?;
+        let weld_path = dir.join("weld.csv");
         let weld = if has_beam {
-            let path = dir.join("weld.csv");
             let f = format!("{WELD_HEADER}\n");
-            crate::output::write_atomic(&path, f.as_bytes())?;
-            Some((f, path))
+            crate::output::write_atomic(&weld_path, f.as_bytes())?;
+            Some(f)
         } else {
             None
         };
@@ -191,6 +198,7 @@ impl Output {
             series,
             series_path,
             weld,
+            weld_path,
             frame: 0,
             vtk_frames: Vec::new(),
             depth: 0.0,
@@ -198,6 +206,84 @@ impl Output {
             rows: Vec::new(),
         })
     }
+
+    /// Takes the state a checkpoint saved, and writes its CSVs as they were then.
+    fn restore(&mut self, saved: Output) -> Result<()> {
+        let (series_path, weld_path) = (self.series_path.clone(), self.weld_path.clone());
+        *self = Output {
+            series_path,
+            weld_path,
+            ..saved
+        };
+        crate::output::write_atomic(&self.series_path, self.series.as_bytes())?;
+        if let Some(w) = &self.weld {
+            crate::output::write_atomic(&self.weld_path, w.as_bytes())?;
+        }
+        Ok(())
+    }
+}
+
+/// Where the time loop stands between steps: what a checkpoint needs beyond the simulation.
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+struct LoopState {
+    /// the output time the loop steps to next (s)
+    next: f64,
+    /// the next series row (s)
+    next_row: f64,
+    /// the next checkpoint by simulated time (s)
+    next_checkpoint: f64,
+    /// the next checkpoint's number
+    sequence: u64,
+}
+
+/// Writes a checkpoint of `sim` with the loop's outputs and position.
+fn write_checkpoint(
+    gpu: &Gpu,
+    sim: &Simulation,
+    out: &Output,
+    state: &LoopState,
+    dir: &Path,
+) -> Result<()> {
+    let run = serde_json::json!({ "output": out, "loop": state });
+    let c = sim.checkpoint(gpu, &checkpoint::case_hash(&sim.case), state.sequence, run);
+    checkpoint::write(dir, &c)?;
+    Ok(())
+}
+
+/// Puts checkpoint `c` (read from `path`) back into the simulation and the outputs.
+fn resume(
+    gpu: &Gpu,
+    sim: &mut Simulation,
+    out: &mut Output,
+    path: &Path,
+    c: checkpoint::Checkpoint,
+    quiet: bool,
+) -> Result<LoopState> {
+    if c.header.adapter != gpu.describe() {
+        eprintln!(
+            "warning: {} was written on {}; on {} the answers will not be bitwise those of an uninterrupted run",
+            path.display(),
+            c.header.adapter,
+            gpu.describe()
+        );
+    }
+    sim.restore(gpu, &c)?;
+    #[derive(serde::Deserialize)]
+    struct Saved {
+        output: Output,
+        #[serde(rename = "loop")]
+        state: LoopState,
+    }
+    let saved: Saved = serde_json::from_value(c.run).map_err(|e| Error::Invalid {
+        key: "checkpoint".into(),
+        reason: format!("{}: unreadable run state: {e}", path.display()),
+        line: None,
+    })?;
+    out.restore(saved.output)?;
+    if !quiet {
+        eprintln!("resuming from {} at t = {:.6e} s", path.display(), sim.time);
+    }
+    Ok(saved.state)
 }
 
 /// The run's answers and costs at its end.
@@ -284,10 +370,21 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     let timer = Timer::new(gpu, opts.profile);
     let start = Instant::now();
     let mut sim = Simulation::new(gpu, case)?;
-    let mut out = Output::open(&opts.out, sim.case.beam().is_some())?;
     let timer_ref = opts.profile.then_some(&timer);
     let summary_path = opts.out.join("summary.json");
-    match time_loop(gpu, &mut sim, &mut out, opts, timer_ref, start) {
+    // A checkpoint is found and checked before any output is touched.
+    let loaded = if opts.resume {
+        let hash = checkpoint::case_hash(&sim.case);
+        Some(checkpoint::newest_valid(&opts.out, &hash, sim.particles())?)
+    } else {
+        None
+    };
+    let mut out = Output::open(&opts.out, sim.case.beam().is_some())?;
+    let resumed = match loaded {
+        Some((path, c)) => Some(resume(gpu, &mut sim, &mut out, &path, c, opts.quiet)?),
+        None => None,
+    };
+    match time_loop(gpu, &mut sim, &mut out, opts, timer_ref, start, resumed) {
         Ok(()) => {}
         Err(e) => {
             // What the run has so far, for the post-mortem; the first error is the one told.
@@ -322,23 +419,47 @@ fn time_loop(
     opts: &RunOptions,
     timer: Option<&Timer>,
     start: Instant,
+    resumed: Option<LoopState>,
 ) -> Result<()> {
     let end = sim.case.spec.numerics.end_time;
     let interval = sim.case.output_interval();
     let pb = progress_bar(opts.quiet, end);
-    let mut next = interval.min(end);
     let summary_path = opts.out.join("summary.json");
-    out.frame(gpu, sim, &opts.out)?;
     // Series rows after the first step past each series interval: the steps follow the frames
     // only, so how often the series is written does not change the answer.
     let every = sim.case.series_interval();
-    let mut next_row = every;
+    let ck_every = sim.case.checkpoint_interval();
+    let ck_wall = sim.case.spec.output.checkpoint_wall_minutes * 60.0;
+    let mut st = match resumed {
+        Some(st) => st,
+        None => {
+            out.frame(gpu, sim, &opts.out)?;
+            LoopState {
+                next: interval.min(end),
+                next_row: every,
+                next_checkpoint: ck_every,
+                sequence: 0,
+            }
+        }
+    };
+    let mut last_ck_wall = Instant::now();
     let mut row_error = None;
     loop {
-        sim.advance_to(gpu, next, timer, &mut |s: &Simulation| {
-            if s.time >= next_row * (1.0 - 1e-9) && row_error.is_none() {
+        let target = st.next;
+        sim.advance_to(gpu, target, timer, &mut |s: &Simulation| {
+            if s.time >= st.next_row * (1.0 - 1e-9) && row_error.is_none() {
                 row_error = out.row(gpu, s).err();
-                next_row = (s.time / every).floor() * every + every;
+                st.next_row = (s.time / every).floor() * every + every;
+            }
+            // A checkpoint by wall time, between steps.
+            if ck_wall > 0.0
+                && last_ck_wall.elapsed().as_secs_f64() >= ck_wall
+                && row_error.is_none()
+                && s.time < end * (1.0 - 1e-12)
+            {
+                row_error = write_checkpoint(gpu, s, out, &st, &opts.out).err();
+                st.sequence += 1;
+                last_ck_wall = Instant::now();
             }
             pb.set_position((1000.0 * s.time / end) as u64);
             pb.set_message(format!(
@@ -354,21 +475,30 @@ fn time_loop(
         }
         if let Some(sig) = super::interrupt::received() {
             pb.finish_and_clear();
+            write_checkpoint(gpu, sim, out, &st, &opts.out)?;
             return Err(Error::Interrupted {
                 time: sim.time,
-                what: format!("{sig} received; the outputs so far are written"),
+                what: format!(
+                    "{sig} received; a checkpoint and the outputs so far are written (continue with --resume)"
+                ),
             });
         }
         out.frame(gpu, sim, &opts.out)?;
-        if next >= end * (1.0 - 1e-12) {
+        if st.next >= end * (1.0 - 1e-12) {
             break;
+        }
+        st.next = (st.next + interval).min(end);
+        if sim.time >= st.next_checkpoint * (1.0 - 1e-9) {
+            write_checkpoint(gpu, sim, out, &st, &opts.out)?;
+            st.sequence += 1;
+            st.next_checkpoint = (sim.time / ck_every).floor() * ck_every + ck_every;
+            last_ck_wall = Instant::now();
         }
         let wall = start.elapsed().as_secs_f64();
         write_summary(
             &summary_path,
             &summary_at(gpu, sim, out, wall, timer, false, None),
         )?;
-        next = (next + interval).min(end);
     }
     pb.finish_and_clear();
     Ok(())

@@ -83,6 +83,24 @@ impl ParticleState {
     }
 
     /// The arrays the cell sort keeps in cell order, with their 32-bit words per particle.
+    /// The arrays that carry a run from step to step, by name (what a checkpoint holds; the
+    /// surface correction is recomputed from them).
+    pub fn persistent(&self) -> Vec<(&'static str, &wgpu::Buffer)> {
+        vec![
+            ("pos", &self.pos),
+            ("vel", &self.vel),
+            ("enthalpy", &self.enthalpy),
+            ("enthalpy0", &self.enthalpy0),
+            ("info", &self.info),
+            ("thermal", &self.thermal),
+            ("peak", &self.peak),
+            ("exchange", &self.exchange),
+            ("rho_ref", &self.rho_ref),
+            ("dh_prev", &self.dh_prev),
+            ("id", &self.id),
+        ]
+    }
+
     pub fn reordered(&self) -> Vec<(&wgpu::Buffer, u32)> {
         vec![
             (&self.pos, 4),

@@ -52,6 +52,7 @@ pub fn run_point(
     case.spec.output.slices = false;
     case.spec.output.vtk = false;
     let opts = RunOptions {
+        resume: false,
         out: out.to_owned(),
         quiet: true,
         profile: false,

@@ -11,7 +11,7 @@ use crate::case::Case;
 use crate::state::Snapshot;
 use serde::Serialize;
 
-#[derive(Debug, Clone, Serialize, Default)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize, Default)]
 pub struct WeldAnswers {
     /// deepest point below the top surface that has been liquid (m)
     pub penetration_depth_m: f64,

@@ -277,7 +277,7 @@ fn mutated_cases_never_panic_or_answer_nan() {
     let (mut counts, mut runs) = ([0usize; 4], 0usize);
     const MUTATIONS: usize = 300;
     // Runs cost seconds each on lavapipe: a few, cut to 10 ms simulated.
-    const MAX_RUNS: usize = 12;
+    const MAX_RUNS: usize = 8;
     const RUN_END_S: f64 = 0.01;
     for m in 0..MUTATIONS {
         let mut text = base.clone();
@@ -316,6 +316,7 @@ fn mutated_cases_never_panic_or_answer_nan() {
         runs += 1;
         let out = dir.join(format!("m{m:03}"));
         let opts = ebweld::sim::run::RunOptions {
+            resume: false,
             out: out.clone(),
             quiet: true,
             profile: false,

@@ -3,6 +3,7 @@
 //! line as a user runs it. `cargo test --release --test suite MODULE` runs one file's tests.
 
 mod case_errors;
+mod checkpoint;
 mod common;
 mod density_lattice;
 mod faults;
