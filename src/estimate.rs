@@ -60,6 +60,34 @@ pub fn gpu_memory_bytes(case: &Case) -> u64 {
     n * per_particle + n * pairs * BYTES_PER_PAIR + cells * 4
 }
 
+/// Refuses a case whose largest buffer (the neighbour list at its first capacity, else a
+/// per-particle array) passes what the adapter allows in one buffer, before anything is
+/// allocated: the sizes and the adapter's limit in the message (exit 4).
+pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
+    let n = case.particles();
+    let skin = if case.spec.physics.flow {
+        case.spec.flow.skin * case.h
+    } else {
+        0.0
+    };
+    let pairs = crate::neighbours::list_entries_per_particle(2.0 * case.h + skin, case.h) as u64;
+    let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
+    for (what, bytes) in [
+        ("the neighbour list", n * pairs * 4),
+        ("the free-surface correction (32 B a particle)", n * 32),
+        ("a 16-byte per-particle array", n * 16),
+    ] {
+        if bytes > limits.max_buffer_size {
+            return Err(crate::Error::Gpu(format!(
+                "{n} particles need {what} of {:.1} MiB in one buffer; this adapter allows {:.1} MiB (max_buffer_size): a coarser numerics.dx, a smaller domain or an adapter with larger buffers",
+                mib(bytes),
+                mib(limits.max_buffer_size)
+            )));
+        }
+    }
+    Ok(())
+}
+
 /// The heat step (s): a fixed `numerics.heat_dt`, else the smaller of the diffusion limit
 /// (`diffusion_number` dx^2 / largest diffusivity) and the beam limit (the axis moves
 /// `beam_step_fraction` of the spot radius per step), capped at the output interval.
@@ -107,6 +135,20 @@ pub fn flow_dt(case: &Case) -> f64 {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_case_past_the_adapters_largest_buffer_is_refused_with_its_sizes() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        let c =
+            crate::case::load(&root.join("cases/iron_nogap_ci.toml").to_string_lossy()).unwrap();
+        let mut limits = wgpu::Limits::default();
+        assert!(super::check_fits(&c, &limits).is_ok());
+        limits.max_buffer_size = 64 << 10;
+        let e = super::check_fits(&c, &limits).unwrap_err();
+        println!("{e}");
+        assert_eq!(e.exit_code(), 4);
+        assert!(e.to_string().contains("neighbour list") && e.to_string().contains("0.1 MiB"));
+    }
+
     #[test]
     fn lattice_neighbour_counts() {
         // h = 1.3 dx: radius 2.6 dx holds 80 lattice neighbours.

@@ -105,6 +105,20 @@ pub fn check(path: &str) -> Result<(), Error> {
         "  GPU memory estimate: {:.1} MiB",
         estimate::gpu_memory_bytes(&c) as f64 / (1u64 << 20) as f64
     );
+    // Against the adapter a run would take, where there is one (`check` needs none).
+    let adapters = ebweld::gpu::context::list_adapters();
+    if let Some(a) = adapters.first() {
+        let limits = wgpu::Limits {
+            max_buffer_size: a.max_buffer_size,
+            ..wgpu::Limits::default()
+        };
+        estimate::check_fits(&c, &limits)?;
+        println!(
+            "  fits {}: its largest buffer is {} MiB",
+            a.name,
+            a.max_buffer_size >> 20
+        );
+    }
     let p = &c.spec.physics;
     println!(
         "  physics: conduction {}, flow {}, gravity {}, vapour {:?}",

@@ -56,11 +56,15 @@ pub fn map_read<T: Pod>(gpu: &Gpu, buf: &wgpu::Buffer, bytes: u64) -> Vec<T> {
         let _ = tx.send(r);
     });
     gpu.wait();
-    rx.recv()
-        .expect("map callback dropped")
-        .expect("buffer map failed");
+    match rx.recv() {
+        Ok(Ok(())) => {}
+        Ok(Err(e)) => gpu.abort(&format!("reading a buffer back failed ({e})")),
+        Err(_) => gpu.abort("reading a buffer back failed (no answer from the device)"),
+    }
     let out = {
-        let view = slice.get_mapped_range().expect("mapped range");
+        let view = slice
+            .get_mapped_range()
+            .unwrap_or_else(|e| gpu.abort(&format!("a mapped buffer could not be read ({e})")));
         bytemuck::cast_slice::<u8, T>(&view).to_vec()
     };
     buf.unmap();

@@ -25,6 +25,9 @@ pub struct Gpu {
     /// bytes of the storage buffers made, by label (a buffer remade under its label replaces
     /// its entry): what `ebweld check`'s estimate is tested against
     storage: RefCell<HashMap<String, u64>>,
+    /// errors the device reported outside any error scope (out of memory, a limit, a lost
+    /// device), in order; wgpu's default would panic
+    errors: std::sync::Arc<std::sync::Mutex<Vec<String>>>,
 }
 
 /// What `ebweld info` prints for one adapter.
@@ -169,6 +172,19 @@ impl Gpu {
         };
         let (device, queue) = pollster::block_on(adapter.request_device(&desc))
             .map_err(|e| Error::Gpu(format!("could not open {}: {e}", info.name)))?;
+        let errors = std::sync::Arc::new(std::sync::Mutex::new(Vec::new()));
+        let sink = errors.clone();
+        device.on_uncaptured_error(std::sync::Arc::new(move |e: wgpu::Error| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(e.to_string());
+            }
+        }));
+        let sink = errors.clone();
+        device.set_device_lost_callback(move |reason, msg| {
+            if let Ok(mut v) = sink.lock() {
+                v.push(format!("the device was lost ({reason:?}): {msg}"));
+            }
+        });
         Ok(Gpu {
             device,
             queue,
@@ -177,6 +193,7 @@ impl Gpu {
             timestamps,
             kernels: RefCell::default(),
             storage: RefCell::default(),
+            errors,
         })
     }
 
@@ -214,6 +231,37 @@ impl Gpu {
             .collect();
         v.sort();
         v
+    }
+
+    /// The first error the device reported since it opened, as an error (exit 4).
+    pub fn check(&self) -> Result<()> {
+        self.wait();
+        let v = self.errors.lock().map(|v| v.clone()).unwrap_or_default();
+        match v.first() {
+            None => Ok(()),
+            Some(first) => Err(Error::Gpu(format!(
+                "{}{}",
+                first.trim(),
+                if v.len() > 1 {
+                    format!(" (and {} more)", v.len() - 1)
+                } else {
+                    String::new()
+                }
+            ))),
+        }
+    }
+
+    /// Stops the program on a device failure that leaves nothing to continue with (a readback
+    /// that failed, a buffer past the adapter's limit): the message, exit status 4. The run's
+    /// last checkpoint stays on disk.
+    pub fn abort(&self, what: &str) -> ! {
+        let recorded = self
+            .check()
+            .err()
+            .map(|e| format!(": {e}"))
+            .unwrap_or_default();
+        eprintln!("error: GPU: {what}{recorded}");
+        std::process::exit(4)
     }
 
     pub fn wait(&self) {

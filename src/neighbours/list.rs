@@ -190,10 +190,13 @@ impl NeighbourList {
         self.entries = total;
         if total > self.capacity {
             let max = gpu.limits.max_buffer_size / 4;
-            assert!(
-                total <= max,
-                "neighbour list of {total} entries exceeds the adapter's largest buffer"
-            );
+            if total > max {
+                gpu.abort(&format!(
+                    "the neighbour list needs {total} entries ({} MiB) in one buffer; the adapter's largest buffer is {} MiB (a coarser numerics.dx, or an adapter with larger buffers)",
+                    (total * 4) >> 20,
+                    gpu.limits.max_buffer_size >> 20
+                ));
+            }
             self.capacity = (total + total / 4 + 64).min(max);
             self.list = buffer::storage_zeroed(gpu, "nbr_list", self.capacity * 4);
             self.generation += 1;

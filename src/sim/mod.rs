@@ -161,6 +161,8 @@ impl Simulation {
             injection: fault::Injection::from_env(),
         };
         sim.sample_probes(gpu);
+        // Allocations past the adapter's memory or limits show here, before the first step.
+        gpu.check()?;
         Ok(sim)
     }
 
@@ -218,6 +220,7 @@ impl Simulation {
     /// agreeing are counted.
     fn guard_heat_step(&mut self, gpu: &Gpu, s: &StepStats) -> Result<()> {
         use fault::Kind;
+        gpu.check()?;
         if !s.mismatch.is_finite()
             || !s.residual.is_finite()
             || !s.max_temperature.is_finite()
@@ -306,6 +309,7 @@ impl Simulation {
                         timer,
                     )
                     .map_err(|f| self.fault(gpu, f))?;
+                gpu.check()?;
                 since_heat += (st.flow_steps as u64 - self.flow_steps) as u32;
                 self.flow_steps = st.flow_steps as u64;
                 self.steps = self.flow_steps;

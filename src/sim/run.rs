@@ -369,6 +369,7 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     super::interrupt::install();
     let timer = Timer::new(gpu, opts.profile);
     let start = Instant::now();
+    crate::estimate::check_fits(&case, &gpu.limits)?;
     let mut sim = Simulation::new(gpu, case)?;
     let timer_ref = opts.profile.then_some(&timer);
     let summary_path = opts.out.join("summary.json");

@@ -394,3 +394,20 @@ fn a_failed_sweep_point_is_recorded_and_the_map_goes_on() {
     assert_eq!(text.matches("finished before, kept").count(), 2, "{text}");
     assert_eq!(std::fs::read_to_string(out.join("sweep.csv")).unwrap(), csv);
 }
+
+/// A device error (here a buffer past the adapter's limit) is reported with the buffer's name
+/// and the sizes, as an error with exit status 4, instead of wgpu's panic.
+#[test]
+fn a_device_error_names_the_buffer_and_exits_4() {
+    let gpu = common::gpu();
+    let _buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("deliberately too big"),
+        size: gpu.limits.max_buffer_size.saturating_add(256),
+        usage: wgpu::BufferUsages::STORAGE,
+        mapped_at_creation: false,
+    });
+    let e = gpu.check().expect_err("the device must report the buffer");
+    println!("{e}");
+    assert_eq!(e.exit_code(), 4);
+    assert!(e.to_string().contains("deliberately too big"), "{e}");
+}
