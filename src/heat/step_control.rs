@@ -87,6 +87,11 @@ impl StepControl {
     }
 
     /// The step to take next (s).
+    /// The longest step the case allows (s).
+    pub fn limit(&self) -> f64 {
+        self.limit
+    }
+
     pub fn next(&self) -> f64 {
         self.next
     }

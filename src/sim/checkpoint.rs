@@ -338,6 +338,13 @@ pub fn write(dir: &Path, c: &Checkpoint) -> Result<PathBuf> {
     Ok(path)
 }
 
+/// Writes `c` as `dir/name`, outside the rotation (`--resume` does not pick it).
+pub fn write_named(dir: &Path, name: &str, c: &Checkpoint) -> Result<PathBuf> {
+    let path = dir.join(name);
+    crate::output::write_atomic(&path, &c.to_bytes())?;
+    Ok(path)
+}
+
 /// The newest checkpoint in `dir` that is valid for this case; the reasons the others were
 /// refused when none is.
 pub fn newest_valid(dir: &Path, case_hash: &str, particles: u32) -> Result<(PathBuf, Checkpoint)> {

@@ -14,6 +14,11 @@ use serde::Serialize;
 /// `PASS_TOLERANCE_K` and this they are a counted warning.
 pub const PICARD_FAULT_K: f32 = 50.0;
 
+/// A step shorter than this fraction of its case's limit (the heat step's, or the flow step at
+/// rest) stops the run: something is going wrong faster than the physics should allow.
+pub const HEAT_DT_FLOOR: f64 = 1e-6;
+pub const FLOW_DT_FLOOR: f64 = 1e-3;
+
 /// Warnings counted over a run (summary.json `warnings`).
 #[derive(Debug, Clone, Copy, Default, Serialize, serde::Deserialize)]
 pub struct Warnings {
@@ -28,8 +33,18 @@ pub struct Warnings {
 pub enum Kind {
     NotFinite,
     LeftDomain,
-    SolveStalled { iterations: u32, residual: f32 },
-    PicardStalled { mismatch: f32 },
+    SolveStalled {
+        iterations: u32,
+        residual: f32,
+    },
+    PicardStalled {
+        mismatch: f32,
+    },
+    StepFloor {
+        what: &'static str,
+        dt: f64,
+        floor: f64,
+    },
 }
 
 impl Kind {
@@ -40,6 +55,10 @@ impl Kind {
             Kind::SolveStalled { iterations, residual } => format!(
                 "the heat solve stopped at numerics.max_iterations = {iterations} with relative \
                  residual {residual:.3e} above numerics.tolerance; its largest residual is here"
+            ),
+            Kind::StepFloor { what, dt, floor } => format!(
+                "the {what} step fell to {dt:.3e} s, below its floor {floor:.3e} s; the fastest \
+                 or hottest particle is here"
             ),
             Kind::PicardStalled { mismatch } => format!(
                 "the nonlinear passes ran out (numerics.nonlinear_passes) with T(H) and the \
@@ -111,6 +130,15 @@ fn hottest(snap: &Snapshot) -> usize {
         .unwrap_or(0)
 }
 
+/// The fastest moving particle (input order).
+fn fastest(snap: &Snapshot) -> usize {
+    let speed = |i: usize| snap.velocity[i].iter().map(|v| v * v).sum::<f64>();
+    (0..snap.len())
+        .filter(|&i| snap.info[i] & flags::REMOVED == 0)
+        .max_by(|&a, &b| speed(a).total_cmp(&speed(b)))
+        .unwrap_or(0)
+}
+
 impl Simulation {
     /// The error for a fault of `kind`, naming the particle: `particle` when the GPU named it,
     /// else the one the state shows.
@@ -119,6 +147,8 @@ impl Simulation {
         let i = particle.or_else(|| match kind {
             Kind::SolveStalled { .. } => self.worst_residual(gpu),
             Kind::PicardStalled { .. } => Some(hottest(&snap)),
+            Kind::StepFloor { what: "flow", .. } => Some(fastest(&snap)),
+            Kind::StepFloor { .. } => Some(hottest(&snap)),
             _ => self
                 .non_finite_origin(gpu)
                 .or_else(|| first_non_finite(&snap)),

@@ -246,6 +246,15 @@ impl Simulation {
             let m = s.mismatch as f64;
             self.warnings.picard_mismatch_max_k = self.warnings.picard_mismatch_max_k.max(m);
         }
+        let floor = fault::HEAT_DT_FLOOR * self.control.limit();
+        if self.control.next() < floor {
+            let kind = Kind::StepFloor {
+                what: "heat",
+                dt: self.control.next(),
+                floor,
+            };
+            return Err(self.fault_error(gpu, kind, None));
+        }
         Ok(())
     }
 
@@ -310,6 +319,17 @@ impl Simulation {
                     )
                     .map_err(|f| self.fault(gpu, f))?;
                 gpu.check()?;
+                let floor = fault::FLOW_DT_FLOOR * crate::estimate::flow_dt(&self.case);
+                // dt_allowed is 0 until a batch has taken a step.
+                let stepped = st.flow_steps as u64 > self.flow_steps;
+                if stepped && st.dt_allowed > 0.0 && (st.dt_allowed as f64) < floor {
+                    let kind = fault::Kind::StepFloor {
+                        what: "flow",
+                        dt: st.dt_allowed as f64,
+                        floor,
+                    };
+                    return Err(self.fault_error(gpu, kind, None));
+                }
                 since_heat += (st.flow_steps as u64 - self.flow_steps) as u32;
                 self.flow_steps = st.flow_steps as u64;
                 self.steps = self.flow_steps;

@@ -447,7 +447,7 @@ fn time_loop(
     let mut row_error = None;
     loop {
         let target = st.next;
-        sim.advance_to(gpu, target, timer, &mut |s: &Simulation| {
+        let stepped = sim.advance_to(gpu, target, timer, &mut |s: &Simulation| {
             if s.time >= st.next_row * (1.0 - 1e-9) && row_error.is_none() {
                 row_error = out.row(gpu, s).err();
                 st.next_row = (s.time / every).floor() * every + every;
@@ -470,7 +470,16 @@ fn time_loop(
                 s.last_dt,
                 out.depth * 1e3
             ));
-        })?;
+        });
+        if let Err(e) = stepped {
+            // The state at a fault, for inspection; --resume takes the last good checkpoint.
+            if matches!(e, Error::Numerical(_)) {
+                let run = serde_json::json!({ "output": &*out, "loop": st });
+                let c = sim.checkpoint(gpu, &checkpoint::case_hash(&sim.case), st.sequence, run);
+                let _ = checkpoint::write_named(&opts.out, "checkpoint_fault.ebck", &c);
+            }
+            return Err(e);
+        }
         if let Some(e) = row_error.take() {
             return Err(e);
         }

@@ -63,14 +63,26 @@ pub struct Extrapolated {
 #[derive(Debug, Clone, Serialize)]
 pub struct Study {
     pub case: String,
+    /// FNV-1a of the case text after --set: a re-run keeps the levels of the same study only
+    pub case_hash: String,
     pub ratio: f64,
     pub levels: Vec<Level>,
+    /// levels that failed, with their exit status and error (the others go on)
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub failed: Vec<FailedLevel>,
     pub extrapolated: BTreeMap<String, Extrapolated>,
     /// with --target-error: the spacing that meets it, if a level did
     #[serde(skip_serializing_if = "Option::is_none")]
     pub recommended_dx_m: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub target_error: Option<f64>,
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct FailedLevel {
+    pub dx_m: f64,
+    pub exit_status: i32,
+    pub error: String,
 }
 
 /// Extrapolation of one answer over levels of spacing ratio `ratio` (coarsest first).
@@ -332,9 +344,19 @@ pub fn converge(
         crate::case::from_str(&keys::set(&text, "numerics.dx", dx)?, case_path)?;
     }
     let (k, n) = opts.shard.unwrap_or((1, 1));
+    let case_hash = format!("{:016x}", crate::sim::checkpoint::fnv1a(text.as_bytes()));
+    // A re-run of the same study keeps the levels that finished.
+    let before: Vec<Level> = std::fs::read_to_string(out.join("converge.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Part>(&t).ok())
+        .filter(|p| p.case_hash == case_hash && p.ratio == opts.ratio)
+        .map(|p| p.levels)
+        .unwrap_or_default();
     let mut study = Study {
         case: case_path.to_owned(),
+        case_hash,
         ratio: opts.ratio,
+        failed: Vec::new(),
         levels: Vec::new(),
         extrapolated: BTreeMap::new(),
         recommended_dx_m: None,
@@ -342,8 +364,39 @@ pub fn converge(
     };
     let key = ["numerics.dx".to_owned()];
     for (i, &dx) in dxs.iter().enumerate().filter(|(i, _)| i % n == k - 1) {
+        if let Some(l) = before.iter().find(|l| (l.dx_m / dx - 1.0).abs() < 1e-9) {
+            progress(&format!(
+                "level {}/{} (dx = {:.4} mm): finished before, kept",
+                i + 1,
+                dxs.len(),
+                dx * 1e3
+            ));
+            study.levels.push(l.clone());
+            study.analyse();
+            study.write(out)?;
+            continue;
+        }
         let dir = out.join("levels").join(format!("level_{i}"));
-        let p = run_point(gpu, &text, case_path, &key, &[dx], &dir)?;
+        let p = match run_point(gpu, &text, case_path, &key, &[dx], &dir) {
+            Ok(p) => p,
+            // Recorded; the other levels go on and the analysis takes those that ran.
+            Err(e) => {
+                progress(&format!(
+                    "level {}/{} (dx = {:.4} mm): failed (exit {}): {e}",
+                    i + 1,
+                    dxs.len(),
+                    dx * 1e3,
+                    e.exit_code()
+                ));
+                study.failed.push(FailedLevel {
+                    dx_m: dx,
+                    exit_status: e.exit_code(),
+                    error: e.to_string(),
+                });
+                study.write(out)?;
+                continue;
+            }
+        };
         progress(&format!(
             "level {}/{} (dx = {:.4} mm, {} particles): penetration {:.3} mm in {:.1} s",
             i + 1,
@@ -372,6 +425,8 @@ pub fn converge(
 #[derive(Deserialize)]
 struct Part {
     case: String,
+    #[serde(default)]
+    case_hash: String,
     ratio: f64,
     levels: Vec<Level>,
 }
@@ -389,6 +444,8 @@ pub fn merge(dirs: &[String], out: &Path) -> Result<Study> {
             .map_err(|e| Error::Other(format!("{}: {e}", path.display())))?;
         let s = study.get_or_insert_with(|| Study {
             case: part.case,
+            case_hash: part.case_hash,
+            failed: Vec::new(),
             ratio: part.ratio,
             levels: Vec::new(),
             extrapolated: BTreeMap::new(),

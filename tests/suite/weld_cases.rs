@@ -400,4 +400,29 @@ fn converge_reports_levels_extrapolation_and_error() {
     let png = image::open(out.join("converge.png")).unwrap();
     assert!(png.width() >= 1000, "two panels side by side");
     assert!(text.contains("observed order"));
+    // The same command again keeps the finished levels: nothing runs, the answers stay.
+    let again = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+        .current_dir(root())
+        .args([
+            "converge",
+            "tests/cases/narrow_cone.toml",
+            "--levels",
+            "3",
+            "--set",
+            "numerics.end_time=0.2",
+            "--out",
+            &os,
+        ])
+        .output()
+        .unwrap();
+    let progress = String::from_utf8_lossy(&again.stderr);
+    assert!(again.status.success(), "{progress}");
+    assert_eq!(
+        progress.matches("finished before, kept").count(),
+        3,
+        "{progress}"
+    );
+    let json2: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("converge.json")).unwrap()).unwrap();
+    assert_eq!(json["levels"], json2["levels"]);
 }
