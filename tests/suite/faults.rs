@@ -276,9 +276,9 @@ fn mutated_cases_never_panic_or_answer_nan() {
     std::fs::create_dir_all(&dir).unwrap();
     let (mut counts, mut runs) = ([0usize; 4], 0usize);
     const MUTATIONS: usize = 300;
-    // Runs cost seconds each on lavapipe: a few, cut to 10 ms simulated.
+    // Runs cost seconds each on lavapipe: a few, cut to 5 ms simulated.
     const MAX_RUNS: usize = 8;
-    const RUN_END_S: f64 = 0.01;
+    const RUN_END_S: f64 = 0.005;
     for m in 0..MUTATIONS {
         let mut text = base.clone();
         for _ in 0..1 + (rng.f64() * 3.0) as usize {

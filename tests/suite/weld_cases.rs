@@ -350,7 +350,7 @@ fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
 fn converge_reports_levels_extrapolation_and_error() {
     let out = out_dir("converge_cli");
     let os = out.to_string_lossy().to_string();
-    let text = ebweld(&[
+    let args = [
         "converge",
         "tests/cases/narrow_cone.toml",
         "--levels",
@@ -359,7 +359,8 @@ fn converge_reports_levels_extrapolation_and_error() {
         "numerics.end_time=0.2",
         "--out",
         &os,
-    ]);
+    ];
+    let text = ebweld(&args);
     print!("{text}");
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("converge.json")).unwrap()).unwrap();
@@ -403,16 +404,7 @@ fn converge_reports_levels_extrapolation_and_error() {
     // The same command again keeps the finished levels: nothing runs, the answers stay.
     let again = Command::new(env!("CARGO_BIN_EXE_ebweld"))
         .current_dir(root())
-        .args([
-            "converge",
-            "tests/cases/narrow_cone.toml",
-            "--levels",
-            "3",
-            "--set",
-            "numerics.end_time=0.2",
-            "--out",
-            &os,
-        ])
+        .args(args)
         .output()
         .unwrap();
     let progress = String::from_utf8_lossy(&again.stderr);
