@@ -43,12 +43,7 @@ const BYTES_PER_PAIR: u64 = 12;
 pub fn gpu_memory_bytes(case: &Case) -> u64 {
     let n = case.particles();
     let flow = case.spec.physics.flow;
-    let skin = if flow {
-        case.spec.flow.skin * case.h
-    } else {
-        0.0
-    };
-    let radius = 2.0 * case.h + skin;
+    let radius = case.list_radius();
     let pairs = crate::neighbours::list_entries_per_particle(radius, case.h) as u64;
     let per_particle = BYTES_PER_PARTICLE + if flow { BYTES_PER_PARTICLE_FLOW } else { 0 };
     let cells: u64 = {
@@ -65,12 +60,7 @@ pub fn gpu_memory_bytes(case: &Case) -> u64 {
 /// allocated: the sizes and the adapter's limit in the message (exit 4).
 pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     let n = case.particles();
-    let skin = if case.spec.physics.flow {
-        case.spec.flow.skin * case.h
-    } else {
-        0.0
-    };
-    let pairs = crate::neighbours::list_entries_per_particle(2.0 * case.h + skin, case.h) as u64;
+    let pairs = crate::neighbours::list_entries_per_particle(case.list_radius(), case.h) as u64;
     let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
     for (what, bytes) in [
         ("the neighbour list", n * pairs * 4),
@@ -88,26 +78,57 @@ pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     Ok(())
 }
 
+/// What sets the heat step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HeatStepLimit {
+    /// `numerics.heat_dt`
+    Fixed,
+    /// the beam's axis moves `beam_step_fraction` of the spot radius per step
+    Beam,
+    Output,
+    End,
+    /// `diffusion_number` dx^2 / largest diffusivity
+    Diffusion,
+}
+
 /// The heat step (s): a fixed `numerics.heat_dt`, else the smaller of the diffusion limit
 /// (`diffusion_number` dx^2 / largest diffusivity) and the beam limit (the axis moves
 /// `beam_step_fraction` of the spot radius per step), capped at the output interval.
 pub fn heat_dt(case: &Case) -> f64 {
+    heat_dt_and_limit(case).0
+}
+
+/// The heat step and the limit that sets it (the first of beam, output, end, diffusion at the
+/// step).
+pub fn heat_dt_and_limit(case: &Case) -> (f64, HeatStepLimit) {
     let n = &case.spec.numerics;
     if let Some(dt) = n.heat_dt {
-        return dt;
+        return (dt, HeatStepLimit::Fixed);
     }
     let alpha = case
         .materials
         .iter()
         .map(|m| m.max_diffusivity())
         .fold(0.0, f64::max);
-    let mut dt = n.diffusion_number * n.dx * n.dx / alpha.max(1e-30);
-    if let Some(b) = case.beam() {
-        if b.speed > 0.0 {
-            dt = dt.min(n.beam_step_fraction * b.spot_radius / b.speed);
-        }
-    }
-    dt.min(case.output_interval()).min(n.end_time)
+    let diffusion = n.diffusion_number * n.dx * n.dx / alpha.max(1e-30);
+    let beam = case
+        .beam()
+        .filter(|b| b.speed > 0.0)
+        .map_or(f64::INFINITY, |b| {
+            n.beam_step_fraction * b.spot_radius / b.speed
+        });
+    let limits = [
+        (beam, HeatStepLimit::Beam),
+        (case.output_interval(), HeatStepLimit::Output),
+        (n.end_time, HeatStepLimit::End),
+        (diffusion, HeatStepLimit::Diffusion),
+    ];
+    let dt = limits.iter().map(|l| l.0).fold(f64::INFINITY, f64::min);
+    let by = limits
+        .iter()
+        .find(|l| l.0 <= dt * (1.0 + 1e-9))
+        .map_or(HeatStepLimit::Diffusion, |l| l.1);
+    (dt, by)
 }
 
 /// The fastest flow expected (m/s): `flow.expected_velocity`, else free fall over the height

@@ -2,6 +2,7 @@
 
 pub mod locate;
 pub mod material;
+mod resolved;
 pub mod spec;
 mod validate;
 mod validate_cost;

@@ -17,11 +17,11 @@ pub(super) fn check_cost(c: &mut Checker, case: &Case) {
     let particles = case.particles() as f64;
     let mut steps = 0.0f64;
     if case.spec.physics.conduction {
-        let dt = estimate::heat_dt(case);
+        let (dt, limit) = estimate::heat_dt_and_limit(case);
         let heat = (n.end_time / dt).ceil();
         steps = heat;
         if heat > MAX_HEAT_STEPS {
-            let key = heat_step_key(case, dt);
+            let key = heat_step_key(case, limit);
             c.fail(
                 key,
                 format!(
@@ -65,28 +65,16 @@ pub(super) fn check_cost(c: &mut Checker, case: &Case) {
     }
 }
 
-/// The key that sets the heat step `dt`: heat_dt when given, else the beam's travel per step
-/// or the diffusion limit, whichever is smaller.
-fn heat_step_key(case: &Case, dt: f64) -> &'static str {
-    let n = &case.spec.numerics;
-    if n.heat_dt.is_some() {
-        return "numerics.heat_dt";
+/// The key that sets a heat step limited by `limit`.
+fn heat_step_key(case: &Case, limit: estimate::HeatStepLimit) -> &'static str {
+    use estimate::HeatStepLimit::*;
+    match limit {
+        Fixed => "numerics.heat_dt",
+        // The axis moves beam_step_fraction of the spot radius per step.
+        Beam if case.beam().is_some_and(|b| b.speed > 1.0) => "beam.speed",
+        Beam => "beam.spot_radius",
+        Output => "output.interval",
+        End => "numerics.end_time",
+        Diffusion => "numerics.dx",
     }
-    if let Some(b) = case.beam() {
-        if b.speed > 0.0 {
-            let beam = n.beam_step_fraction * b.spot_radius / b.speed;
-            if beam <= dt * (1.0 + 1e-9) {
-                // The axis moves beam_step_fraction of the spot radius per step.
-                return if b.speed > 1.0 {
-                    "beam.speed"
-                } else {
-                    "beam.spot_radius"
-                };
-            }
-        }
-    }
-    if case.output_interval() <= dt * (1.0 + 1e-9) {
-        return "output.interval";
-    }
-    "numerics.dx"
 }

@@ -51,7 +51,7 @@ pub fn run_case(
     let summary = ebweld::sim::run::run(&gpu, c, &opts)?;
     print!(
         "{}",
-        ebweld::sim::run::report(&summary, std::path::Path::new(&out))
+        ebweld::sim::summary::report(&summary, std::path::Path::new(&out))
     );
     Ok(())
 }

@@ -9,6 +9,7 @@
 
 use super::gpu_types::{self, Solver};
 use super::params::{body_boxes, heat_params};
+use super::{StepStats, PASS_TOLERANCE_K};
 use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::neighbours::{list::PairBindings, Neighbours};
@@ -30,32 +31,8 @@ fn one_group<M: Mode>(
     rec.dispatch_groups(&kernels[mode], &bindings[mode], (1, 1, 1));
 }
 
-/// Passes stop when T(H) and the solved temperature agree to this (K).
-pub const PASS_TOLERANCE_K: f32 = 0.01;
-
 /// CG/Jacobi iterations recorded per submission before the solver state is read back.
 const BATCH: u32 = 8;
-
-#[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
-pub struct StepStats {
-    /// linear-solver iterations over all passes
-    pub iterations: u32,
-    pub passes: u32,
-    /// |T(H) - solved T| after the last pass (K)
-    pub mismatch: f32,
-    /// relative residual of the last linear solve
-    pub residual: f32,
-    /// estimated relative time error of the step (0 when not known: the first step)
-    pub time_error: f32,
-    /// particles evaporated so far
-    pub removed: u32,
-    /// the step's length (s)
-    pub dt: f32,
-    /// linear solves that stopped at `max_iterations` above the tolerance
-    pub unconverged_solves: u32,
-    /// hottest remaining particle after the step (K); NOT_FINITE_MARK when a value is not finite
-    pub max_temperature: f32,
-}
 
 struct Kernels {
     moments: Rc<Kernel>,

@@ -170,6 +170,52 @@ impl Simulation {
         ))
     }
 
+    /// The heat step's guards: a non-finite value anywhere, a linear solve stopped above its
+    /// tolerance, nonlinear passes far from agreeing stop the run; passes that ran out close to
+    /// agreeing are counted.
+    pub(super) fn guard_heat_step(
+        &mut self,
+        gpu: &Gpu,
+        s: &crate::heat::StepStats,
+    ) -> crate::Result<()> {
+        gpu.check()?;
+        if !s.mismatch.is_finite()
+            || !s.residual.is_finite()
+            || !s.max_temperature.is_finite()
+            || s.max_temperature >= crate::shared_constants::NOT_FINITE_MARK
+        {
+            return Err(self.fault_error(gpu, Kind::NotFinite, None));
+        }
+        if s.unconverged_solves > 0 {
+            let kind = Kind::SolveStalled {
+                iterations: self.case.spec.numerics.max_iterations,
+                residual: s.residual,
+            };
+            return Err(self.fault_error(gpu, kind, None));
+        }
+        if s.mismatch > crate::heat::PASS_TOLERANCE_K {
+            if s.mismatch > PICARD_FAULT_K {
+                let kind = Kind::PicardStalled {
+                    mismatch: s.mismatch,
+                };
+                return Err(self.fault_error(gpu, kind, None));
+            }
+            self.warnings.picard_passes_exhausted += 1;
+            let m = s.mismatch as f64;
+            self.warnings.picard_mismatch_max_k = self.warnings.picard_mismatch_max_k.max(m);
+        }
+        let floor = HEAT_DT_FLOOR * self.control.limit();
+        if self.control.next() < floor {
+            let kind = Kind::StepFloor {
+                what: "heat",
+                dt: self.control.next(),
+                floor,
+            };
+            return Err(self.fault_error(gpu, kind, None));
+        }
+        Ok(())
+    }
+
     /// Where the fault that stopped the run is (m), once one has.
     pub fn fault_position(&self) -> Option<[f64; 3]> {
         self.fault_at

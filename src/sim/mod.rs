@@ -5,6 +5,7 @@ pub mod fault;
 pub mod interrupt;
 pub mod outputs;
 pub mod probes;
+mod record;
 pub mod run;
 pub mod summary;
 
@@ -105,13 +106,7 @@ impl Simulation {
         let set = particles::fill(&case);
         let n = set.len() as u32;
         let state = ParticleState::upload(gpu, &case, &set);
-        // Moving particles need a skin around the kernel support so lists last a few steps.
-        let skin = if flows {
-            case.spec.flow.skin * case.h
-        } else {
-            0.0
-        };
-        let grid = Grid::new(case.domain_length(), case.periodic, 2.0 * case.h + skin)?;
+        let grid = Grid::new(case.domain_length(), case.periodic, case.list_radius())?;
         let arrays = state.reordered();
         let mut nb = Neighbours::new(gpu, grid, case.h, n, &state.pos, &arrays);
         nb.rebuild(gpu, None);
@@ -213,49 +208,6 @@ impl Simulation {
         self.last_step = s;
         self.guard_heat_step(gpu, &s)?;
         Ok(s)
-    }
-
-    /// The heat step's guards: a non-finite value anywhere, a linear solve stopped above its
-    /// tolerance, nonlinear passes far from agreeing stop the run; passes that ran out close to
-    /// agreeing are counted.
-    fn guard_heat_step(&mut self, gpu: &Gpu, s: &StepStats) -> Result<()> {
-        use fault::Kind;
-        gpu.check()?;
-        if !s.mismatch.is_finite()
-            || !s.residual.is_finite()
-            || !s.max_temperature.is_finite()
-            || s.max_temperature >= crate::shared_constants::NOT_FINITE_MARK
-        {
-            return Err(self.fault_error(gpu, Kind::NotFinite, None));
-        }
-        if s.unconverged_solves > 0 {
-            let kind = Kind::SolveStalled {
-                iterations: self.case.spec.numerics.max_iterations,
-                residual: s.residual,
-            };
-            return Err(self.fault_error(gpu, kind, None));
-        }
-        if s.mismatch > crate::heat::PASS_TOLERANCE_K {
-            if s.mismatch > fault::PICARD_FAULT_K {
-                let kind = Kind::PicardStalled {
-                    mismatch: s.mismatch,
-                };
-                return Err(self.fault_error(gpu, kind, None));
-            }
-            self.warnings.picard_passes_exhausted += 1;
-            let m = s.mismatch as f64;
-            self.warnings.picard_mismatch_max_k = self.warnings.picard_mismatch_max_k.max(m);
-        }
-        let floor = fault::HEAT_DT_FLOOR * self.control.limit();
-        if self.control.next() < floor {
-            let kind = Kind::StepFloor {
-                what: "heat",
-                dt: self.control.next(),
-                floor,
-            };
-            return Err(self.fault_error(gpu, kind, None));
-        }
-        Ok(())
     }
 
     /// Steps until `t_end`, landing on it exactly; `each` is called after every heat step (or

@@ -1,12 +1,12 @@
 //! `ebweld run`: the time loop with outputs, a progress bar and the final report.
 
-use super::outputs::{self, SeriesRow, SERIES_HEADER};
+use super::outputs;
+use super::record::Output;
 use super::summary::{EnergySummary, FlowSummary, HeatSummary, Summary};
 use super::{checkpoint, Simulation};
 use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::gpu::{Gpu, Timer};
-use crate::output::plot::{Plot, Series, PALETTE};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -44,185 +44,6 @@ fn progress_bar(quiet: bool, end: f64) -> indicatif::ProgressBar {
     pb
 }
 
-/// Everything a run produces at one output time. The CSVs are kept whole and rewritten
-/// atomically at every row, so a reader (or a killed run) never sees half a file; a checkpoint
-/// holds this whole, so a resumed run continues them without a duplicate or missing row.
-#[derive(serde::Serialize, serde::Deserialize)]
-struct Output {
-    series: String,
-    #[serde(skip)]
-    series_path: PathBuf,
-    /// the weld answers at every output (with a beam)
-    weld: Option<String>,
-    #[serde(skip)]
-    weld_path: PathBuf,
-    frame: usize,
-    vtk_frames: Vec<(f64, PathBuf)>,
-    /// melt depth at the last output (m), for the progress line
-    depth: f64,
-    /// the weld answers at the last frame
-    weld_answers: Option<crate::weld::WeldAnswers>,
-    rows: Vec<SeriesRow>,
-}
-
-impl Output {
-    /// A row of series.csv, once per simulated time.
-    fn row(&mut self, gpu: &Gpu, sim: &Simulation) -> Result<()> {
-        if self.rows.last().is_some_and(|r| r.time == sim.time) {
-            return Ok(());
-        }
-        let a = sim.audit(gpu);
-        let snap = sim.snapshot(gpu);
-        let pool = outputs::melt_pool(sim, &snap);
-        let row = SeriesRow {
-            time: sim.time,
-            beam_x: sim.beam_track().map_or(0.0, |b| b.now_x),
-            max_temperature: a.max_temperature_now,
-            pool,
-            absorbed: a.energy.absorbed_j,
-            stored: a.energy.enthalpy_change_j,
-            dt: sim.last_dt,
-            iterations: sim.last_step.iterations,
-        };
-        self.series += &row.csv();
-        self.series.push('\n');
-        crate::output::write_atomic(&self.series_path, self.series.as_bytes())?;
-        self.depth = pool.depth;
-        self.rows.push(row);
-        Ok(())
-    }
-
-    /// A frame: its series row, the weld answers, pictures and VTK.
-    fn frame(&mut self, gpu: &Gpu, sim: &mut Simulation, out: &Path) -> Result<()> {
-        self.row(gpu, sim)?;
-        let a = sim.audit(gpu);
-        let snap = sim.snapshot(gpu);
-        if let (Some(f), Some(b)) = (&mut self.weld, sim.beam_track()) {
-            let e = &a.energy;
-            let w =
-                crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j);
-            f.push_str(&weld_row(sim.time, b.now_x, &w));
-            f.push('\n');
-            crate::output::write_atomic(&self.weld_path, f.as_bytes())?;
-            self.weld_answers = Some(w);
-        }
-        let (slices, vtk) = (sim.case.spec.output.slices, sim.case.spec.output.vtk);
-        if slices {
-            outputs::pictures(
-                gpu,
-                sim,
-                &out.join("slices"),
-                &format!("_{:04}", self.frame),
-            )?;
-        }
-        if vtk {
-            let p = outputs::vtk_frame(sim, &snap, &out.join("vtk"), self.frame)?;
-            self.vtk_frames.push((sim.time, p));
-            outputs::vtk_collection(&out.join("vtk"), &self.vtk_frames)?;
-        }
-        self.frame += 1;
-        Ok(())
-    }
-
-    /// Melt-pool depth and peak temperature over time.
-    fn plot(&self, path: &Path) -> Result<()> {
-        let depth = self
-            .rows
-            .iter()
-            .map(|r| (r.time, r.pool.depth * 1e3))
-            .collect();
-        let peak = self
-            .rows
-            .iter()
-            .map(|r| (r.time, r.max_temperature / 1000.0))
-            .collect();
-        Plot {
-            title: "melt pool depth and peak temperature".into(),
-            x_label: "time (s)".into(),
-            y_label: "depth (mm), temperature (1000 K)".into(),
-            log_x: false,
-            log_y: false,
-            series: vec![
-                Series {
-                    label: "melt depth (mm)".into(),
-                    points: depth,
-                    color: PALETTE[0],
-                    markers: self.rows.len() <= 30,
-                },
-                Series {
-                    label: "max temperature (1000 K)".into(),
-                    points: peak,
-                    color: PALETTE[1],
-                    markers: self.rows.len() <= 30,
-                },
-            ],
-            width: 800,
-            height: 500,
-        }
-        .save(path)
-    }
-}
-
-const WELD_HEADER: &str = "time_s,beam_x_m,penetration_depth_m,width_m,fusion_area_m2,achieved,\
-gap_bridged_fraction,gap_open_ahead,evaporated_mass_kg";
-
-fn weld_row(t: f64, beam_x: f64, w: &crate::weld::WeldAnswers) -> String {
-    format!(
-        "{t:.9e},{beam_x:.6e},{:.6e},{:.6e},{:.6e},{},{},{},{:.6e}",
-        w.penetration_depth_m,
-        w.width_m,
-        w.fusion_area_m2,
-        w.achieved,
-        w.gap_bridged_fraction
-            .map_or(String::new(), |g| format!("{g:.4}")),
-        w.gap_open_ahead.map_or(String::new(), |g| g.to_string()),
-        w.evaporated_mass_kg
-    )
-}
-
-impl Output {
-    /// Opens series.csv (and weld.csv for a case with a beam) in `dir`, headers written.
-    fn open(dir: &Path, has_beam: bool) -> Result<Output> {
-        let series_path = dir.join("series.csv");
-        let series = format!("{SERIES_HEADER}\n");
-        crate::output::write_atomic(&series_path, series.as_bytes())?;
-        let weld_path = dir.join("weld.csv");
-        let weld = if has_beam {
-            let f = format!("{WELD_HEADER}\n");
-            crate::output::write_atomic(&weld_path, f.as_bytes())?;
-            Some(f)
-        } else {
-            None
-        };
-        Ok(Output {
-            series,
-            series_path,
-            weld,
-            weld_path,
-            frame: 0,
-            vtk_frames: Vec::new(),
-            depth: 0.0,
-            weld_answers: None,
-            rows: Vec::new(),
-        })
-    }
-
-    /// Takes the state a checkpoint saved, and writes its CSVs as they were then.
-    fn restore(&mut self, saved: Output) -> Result<()> {
-        let (series_path, weld_path) = (self.series_path.clone(), self.weld_path.clone());
-        *self = Output {
-            series_path,
-            weld_path,
-            ..saved
-        };
-        crate::output::write_atomic(&self.series_path, self.series.as_bytes())?;
-        if let Some(w) = &self.weld {
-            crate::output::write_atomic(&self.weld_path, w.as_bytes())?;
-        }
-        Ok(())
-    }
-}
-
 /// Where the time loop stands between steps: what a checkpoint needs beyond the simulation.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 struct LoopState {
@@ -236,17 +57,22 @@ struct LoopState {
     sequence: u64,
 }
 
-/// Writes a checkpoint of `sim` with the loop's outputs and position.
+/// Writes a checkpoint of `sim` with the loop's outputs and position: into the rotation, or
+/// as `dir/name` outside it.
 fn write_checkpoint(
     gpu: &Gpu,
     sim: &Simulation,
     out: &Output,
     state: &LoopState,
     dir: &Path,
+    name: Option<&str>,
 ) -> Result<()> {
     let run = serde_json::json!({ "output": out, "loop": state });
     let c = sim.checkpoint(gpu, &checkpoint::case_hash(&sim.case), state.sequence, run);
-    checkpoint::write(dir, &c)?;
+    match name {
+        None => checkpoint::write(dir, &c)?,
+        Some(name) => checkpoint::write_named(dir, name, &c)?,
+    };
     Ok(())
 }
 
@@ -458,7 +284,7 @@ fn time_loop(
                 && row_error.is_none()
                 && s.time < end * (1.0 - 1e-12)
             {
-                row_error = write_checkpoint(gpu, s, out, &st, &opts.out).err();
+                row_error = write_checkpoint(gpu, s, out, &st, &opts.out, None).err();
                 st.sequence += 1;
                 last_ck_wall = Instant::now();
             }
@@ -474,9 +300,8 @@ fn time_loop(
         if let Err(e) = stepped {
             // The state at a fault, for inspection; --resume takes the last good checkpoint.
             if matches!(e, Error::Numerical(_)) {
-                let run = serde_json::json!({ "output": &*out, "loop": st });
-                let c = sim.checkpoint(gpu, &checkpoint::case_hash(&sim.case), st.sequence, run);
-                let _ = checkpoint::write_named(&opts.out, "checkpoint_fault.ebck", &c);
+                let name = Some("checkpoint_fault.ebck");
+                let _ = write_checkpoint(gpu, sim, out, &st, &opts.out, name);
             }
             return Err(e);
         }
@@ -485,7 +310,7 @@ fn time_loop(
         }
         if let Some(sig) = super::interrupt::received() {
             pb.finish_and_clear();
-            write_checkpoint(gpu, sim, out, &st, &opts.out)?;
+            write_checkpoint(gpu, sim, out, &st, &opts.out, None)?;
             return Err(Error::Interrupted {
                 time: sim.time,
                 what: format!(
@@ -499,7 +324,7 @@ fn time_loop(
         }
         st.next = (st.next + interval).min(end);
         if sim.time >= st.next_checkpoint * (1.0 - 1e-9) {
-            write_checkpoint(gpu, sim, out, &st, &opts.out)?;
+            write_checkpoint(gpu, sim, out, &st, &opts.out, None)?;
             st.sequence += 1;
             st.next_checkpoint = (sim.time / ck_every).floor() * ck_every + ck_every;
             last_ck_wall = Instant::now();
@@ -512,75 +337,4 @@ fn time_loop(
     }
     pb.finish_and_clear();
     Ok(())
-}
-
-/// The short report printed at the end of a run.
-pub fn report(s: &Summary, out: &Path) -> String {
-    let e = &s.energy;
-    let mut r = String::new();
-    r += &format!("case: {}\n", s.case);
-    r += &format!("adapter: {}\n", s.adapter);
-    if let Some(w) = &s.weld {
-        r += &format!(
-            "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
-            w.penetration_depth_m * 1e3,
-            w.thickness_m * 1e3,
-            if w.achieved { "achieved: >= 3/4 of the thickness" } else { "not achieved: < 3/4 of the thickness" },
-            w.width_m * 1e3,
-            w.fusion_area_m2 * 1e6,
-            w.section_x_m * 1e3
-        );
-        if let Some(g) = w.gap_bridged_fraction {
-            r += &format!(
-                "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",
-                g * 100.0,
-                match w.gap_open_ahead {
-                    Some(true) => "open",
-                    Some(false) => "not open",
-                    None => "not measured (the beam is at the end of the gap)",
-                }
-            );
-        }
-        r += &format!(
-            "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J\n",
-            w.evaporated_mass_kg,
-            w.evaporated_depth_m * 1e3,
-            w.transmitted_j
-        );
-    }
-    r += &format!(
-        "particles {}, steps {}, simulated {:.4} s in {:.1} s wall ({:.3e} particle-steps/s)\n",
-        s.particles, s.steps, s.sim_time, s.wall_time, s.particle_steps_per_second
-    );
-    r += &format!("peak temperature: {:.0} K\n", s.peak_temperature);
-    r += &format!(
-        "energy: absorbed {:.4e} J, stored {:.4e} J, boundary {:.4e} J, evaporated {:.4e} J, \
-         transmitted {:.4e} J; balance error {:.2e}\n",
-        e.absorbed, e.enthalpy_change, e.boundary, e.evaporated, e.transmitted, e.balance_rel_error
-    );
-    r += &format!(
-        "heat solver ({}): {} iterations in all, at most {} in a step\n",
-        s.heat.solver, s.heat.iterations_total, s.heat.iterations_max
-    );
-    let te = &s.heat.time_error;
-    r += &format!(
-        "heat steps: {} of {:.3e} to {:.3e} s; time error per step {:.2e} mean, {:.2e} at most{}\n",
-        s.heat.steps,
-        te.dt_min_s,
-        te.dt_max_s,
-        te.mean,
-        te.max,
-        te.target.map_or(" (fixed step)".to_owned(), |t| format!(
-            " (tolerance {t:.0e})"
-        ))
-    );
-    if let Some(f) = &s.flow {
-        r += &format!(
-            "melt flow: sound speed {:.3} m/s, flow step {:.3e} s (at rest {:.3e} s, mean {:.3e} s), \
-             {} flow steps, {} heat steps, {} list rebuilds, density by {}\n",
-            f.sound_speed, f.dt, f.dt_at_rest, f.dt_mean, f.steps, f.heat_steps, f.neighbour_rebuilds, f.density
-        );
-    }
-    r += &format!("outputs in {}\n", out.display());
-    r
 }

@@ -102,3 +102,74 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
 }
+
+/// The short report printed at the end of a run.
+pub fn report(s: &Summary, out: &std::path::Path) -> String {
+    let e = &s.energy;
+    let mut r = String::new();
+    r += &format!("case: {}\n", s.case);
+    r += &format!("adapter: {}\n", s.adapter);
+    if let Some(w) = &s.weld {
+        r += &format!(
+            "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
+            w.penetration_depth_m * 1e3,
+            w.thickness_m * 1e3,
+            if w.achieved { "achieved: >= 3/4 of the thickness" } else { "not achieved: < 3/4 of the thickness" },
+            w.width_m * 1e3,
+            w.fusion_area_m2 * 1e6,
+            w.section_x_m * 1e3
+        );
+        if let Some(g) = w.gap_bridged_fraction {
+            r += &format!(
+                "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",
+                g * 100.0,
+                match w.gap_open_ahead {
+                    Some(true) => "open",
+                    Some(false) => "not open",
+                    None => "not measured (the beam is at the end of the gap)",
+                }
+            );
+        }
+        r += &format!(
+            "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J\n",
+            w.evaporated_mass_kg,
+            w.evaporated_depth_m * 1e3,
+            w.transmitted_j
+        );
+    }
+    r += &format!(
+        "particles {}, steps {}, simulated {:.4} s in {:.1} s wall ({:.3e} particle-steps/s)\n",
+        s.particles, s.steps, s.sim_time, s.wall_time, s.particle_steps_per_second
+    );
+    r += &format!("peak temperature: {:.0} K\n", s.peak_temperature);
+    r += &format!(
+        "energy: absorbed {:.4e} J, stored {:.4e} J, boundary {:.4e} J, evaporated {:.4e} J, \
+         transmitted {:.4e} J; balance error {:.2e}\n",
+        e.absorbed, e.enthalpy_change, e.boundary, e.evaporated, e.transmitted, e.balance_rel_error
+    );
+    r += &format!(
+        "heat solver ({}): {} iterations in all, at most {} in a step\n",
+        s.heat.solver, s.heat.iterations_total, s.heat.iterations_max
+    );
+    let te = &s.heat.time_error;
+    r += &format!(
+        "heat steps: {} of {:.3e} to {:.3e} s; time error per step {:.2e} mean, {:.2e} at most{}\n",
+        s.heat.steps,
+        te.dt_min_s,
+        te.dt_max_s,
+        te.mean,
+        te.max,
+        te.target.map_or(" (fixed step)".to_owned(), |t| format!(
+            " (tolerance {t:.0e})"
+        ))
+    );
+    if let Some(f) = &s.flow {
+        r += &format!(
+            "melt flow: sound speed {:.3} m/s, flow step {:.3e} s (at rest {:.3e} s, mean {:.3e} s), \
+             {} flow steps, {} heat steps, {} list rebuilds, density by {}\n",
+            f.sound_speed, f.dt, f.dt_at_rest, f.dt_mean, f.steps, f.heat_steps, f.neighbour_rebuilds, f.density
+        );
+    }
+    r += &format!("outputs in {}\n", out.display());
+    r
+}

@@ -74,6 +74,11 @@ fn finished_rows(path: &Path, head: &str) -> Vec<Row> {
     }
 }
 
+/// The CSV lines as a file, written atomically.
+fn write_rows(path: &Path, rows: &[String]) -> Result<()> {
+    crate::output::write_atomic(path, (rows.join("\n") + "\n").as_bytes())
+}
+
 fn io(path: &Path, e: std::io::Error) -> Error {
     Error::Io {
         path: path.display().to_string(),
@@ -158,7 +163,7 @@ pub fn sweep(
                 ));
                 failed += 1;
                 rows.push(failed_row(i, &v, &e));
-                crate::output::write_atomic(&path, (rows.join("\n") + "\n").as_bytes())?;
+                write_rows(&path, &rows)?;
                 continue;
             }
         };
@@ -172,9 +177,10 @@ pub fn sweep(
             p.wall_s
         ));
         rows.push(csv_row(i, &p) + ",0,");
-        crate::output::write_atomic(&path, (rows.join("\n") + "\n").as_bytes())?;
+        write_rows(&path, &rows)?;
     }
-    crate::output::write_atomic(&path, (rows.join("\n") + "\n").as_bytes())?;
+    // Also when every point was kept from before.
+    write_rows(&path, &rows)?;
     if shard.is_none_or(|(_, n)| n == 1) {
         heatmap::draw(grid, &read_points(&path)?, &out.join("sweep.png"))?;
     }
@@ -263,7 +269,7 @@ pub fn merge(dirs: &[String], out: &Path) -> Result<PathBuf> {
     let text: Vec<String> = std::iter::once(head.clone())
         .chain(rows.iter().map(|r| r.line.clone()))
         .collect();
-    crate::output::write_atomic(&path, (text.join("\n") + "\n").as_bytes())?;
+    write_rows(&path, &text)?;
     // The grid's values, recovered from the rows.
     let keys: Vec<String> = head
         .split(',')

@@ -1,0 +1,104 @@
+//! A case as the solver runs it: bodies with their lattices fixed, materials resolved, and what
+//! follows from the file (spacings, the output and checkpoint intervals, the search radius).
+
+use super::material::Material;
+use super::spec::{self, CaseFile};
+use serde::Serialize;
+
+/// A body resolved: material by index, lattice counts and spacing fixed.
+#[derive(Debug, Clone, Serialize)]
+pub struct Body {
+    pub name: String,
+    pub min: [f64; 3],
+    pub max: [f64; 3],
+    pub material: usize,
+    pub initial_temperature: f64,
+    pub fixed_temperature: Option<f64>,
+    pub rigid: bool,
+    pub velocity: [f64; 3],
+    /// particles along each axis
+    pub counts: [u32; 3],
+    /// lattice spacing along each axis (m): the extent over the count, within 0.5 dx of dx
+    pub spacing: [f64; 3],
+}
+
+impl Body {
+    pub fn particles(&self) -> u64 {
+        self.counts.iter().map(|&c| c as u64).product()
+    }
+    pub fn thickness(&self) -> f64 {
+        self.max[2] - self.min[2]
+    }
+}
+
+/// A validated case.
+#[derive(Debug, Clone)]
+pub struct Case {
+    /// where it was read from
+    pub file: String,
+    /// the file as written
+    pub spec: CaseFile,
+    pub domain_min: [f64; 3],
+    pub domain_max: [f64; 3],
+    pub periodic: [bool; 3],
+    pub materials: Vec<Material>,
+    pub bodies: Vec<Body>,
+    /// smoothing length (m)
+    pub h: f64,
+    /// gravity on (resolved default)
+    pub gravity: bool,
+}
+
+impl Case {
+    pub fn dx(&self) -> f64 {
+        self.spec.numerics.dx
+    }
+    pub fn particles(&self) -> u64 {
+        self.bodies.iter().map(Body::particles).sum()
+    }
+    pub fn domain_length(&self) -> [f64; 3] {
+        [0, 1, 2].map(|a| self.domain_max[a] - self.domain_min[a])
+    }
+    /// Radius of the neighbour search (m): the kernel support 2h, plus the flow's skin where
+    /// particles move so that lists last a few steps.
+    pub fn list_radius(&self) -> f64 {
+        let skin = if self.spec.physics.flow {
+            self.spec.flow.skin * self.h
+        } else {
+            0.0
+        };
+        2.0 * self.h + skin
+    }
+    pub fn beam(&self) -> Option<&spec::Beam> {
+        self.spec.beam.as_ref()
+    }
+    /// Top of the highest body (m): the default surface of the beam cone.
+    pub fn top(&self) -> f64 {
+        self.bodies
+            .iter()
+            .map(|b| b.max[2])
+            .fold(f64::NEG_INFINITY, f64::max)
+    }
+    /// Output interval (s).
+    pub fn output_interval(&self) -> f64 {
+        self.spec
+            .output
+            .interval
+            .unwrap_or(self.spec.numerics.end_time / 10.0)
+    }
+    /// Simulated time between checkpoints (s).
+    pub fn checkpoint_interval(&self) -> f64 {
+        self.spec
+            .output
+            .checkpoint_interval
+            .unwrap_or_else(|| self.output_interval())
+    }
+    /// Interval between time-series rows (s): never longer than the output interval.
+    pub fn series_interval(&self) -> f64 {
+        let frames = self.output_interval();
+        self.spec
+            .output
+            .series_interval
+            .map_or(frames / 10.0, |s| s.min(frames))
+    }
+}
