@@ -1,6 +1,6 @@
 // Partials for the flow step: x = kinetic energy of the moving particles (J), y = their number,
 // w = -(the step each allows): the Courant condition K h / (c + |u|) and the force criterion
-// 0.25 sqrt(h / |a|).
+// 0.25 sqrt(h / |a|), and the viscous and capillary limits of model "metal" (flow.dt_limit).
 #import index
 #import params
 #import flags
@@ -38,6 +38,9 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
             var dt = flow.courant * h / (pc[i].y + speed);
             if (a > 0.0) {
                 dt = min(dt, 0.25 * sqrt(h / a));
+            }
+            if (flow.dt_limit > 0.0) {
+                dt = min(dt, flow.dt_limit);
             }
             v = combine(v, vec4<f32>(0.5 * pos[i].w * speed * speed, 1.0, 0.0, -dt));
         }

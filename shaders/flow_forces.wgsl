@@ -5,6 +5,16 @@
 // Lennard-Jones force only: artificial
 // viscosity against fixed particles would be a wall friction of order alpha c0 h, far above a
 // melt's real viscosity (with it the dam-break front lagged the experiment by 23% at T = 3.3).
+// Model "metal" adds (pipeline constants, so the seed's model pays nothing for them):
+// - VISCOUS: the laminar viscous term of Morris, Fox and Zhu (1997),
+//   du_i/dt += sum_j m_j (mu_i + mu_j) r.grad W / (rho_i rho_j (r^2 + 0.001 h^2)) (u_i - u_j)
+//   (Morris takes 0.01 h^2; on our lattice, h = 1.3 dx, it lowers the viscosity by 1.5%, and
+//   W'(r) / r stays finite at r = 0 without it),
+//   with a solid neighbour's velocity its no-slip ghost (flow_wall_pressure.wgsl);
+// - CAPILLARY: the continuum surface stress (Lafaurie et al. 1994) of the normals from
+//   flow_normal.wgsl, Pi = sigma (|n| I - n n / |n|), in the symmetric pair form
+//   du_i/dt += sum_j m_j (Pi_i / rho_i^2 + Pi_j / rho_j^2) . grad W: it conserves momentum
+//   exactly, and a varying sigma gives the Marangoni force with no separate term.
 // acc[i] = (du/dt, d rho/dt), for the moving particles (the index list mobile_idx).
 #import index
 #import cells
@@ -15,6 +25,8 @@
 
 // Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
 override AFTER_CLOCK: bool = false;
+override VISCOUS: bool = false;
+override CAPILLARY: bool = false;
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
@@ -22,6 +34,8 @@ override AFTER_CLOCK: bool = false;
 @group(0) @binding(4) var<storage, read> pc: array<vec2<f32>>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(6) var<storage, read_write> acc: array<vec4<f32>>;
+@group(0) @binding(7) var<storage, read> wall_vel: array<vec4<f32>>;
+@group(0) @binding(8) var<storage, read> normal: array<vec4<f32>>;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
@@ -44,6 +58,15 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let eps2 = flow.eps * flow.eps * h * h;
     let pi_term = pci.x / (vi.w * vi.w);
     let r0 = flow.lj_range;
+    var mu_i = 0.0;
+    if (VISCOUS) {
+        mu_i = materials[material_of(info[i])].fluid.x;
+    }
+    var ni = vec4<f32>(0.0);
+    var si = vec3<f32>(0.0);
+    if (CAPILLARY) {
+        ni = normal[i];
+    }
     var a = vec3<f32>(0.0);
     var drho = 0.0;
     let first = nbr_offset[i] - chunk.base;
@@ -80,6 +103,26 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         }
         a = a - pj.w * (pi_term + pj_term + visc) * grad;
         drho = drho + pj.w * dot(du, grad);
+        if (VISCOUS) {
+            var uj = vj.xyz;
+            var mu_j = mu_i;
+            var rho_j = vj.w;
+            if (has(infj, MOBILE)) {
+                mu_j = materials[material_of(infj)].fluid.x;
+            } else {
+                uj = wall_vel[j].xyz;
+                rho_j = vi.w;
+            }
+            a = a + pj.w * (mu_i + mu_j) * dot(r, grad) / (vi.w * rho_j * (len * len + 0.001 * h * h))
+                * (vi.xyz - uj);
+        }
+        if (CAPILLARY) {
+            var s = surface_stress(ni, grad) / (vi.w * vi.w);
+            if (has(infj, MOBILE)) {
+                s = s + surface_stress(normal[j], grad) / (vj.w * vj.w);
+            }
+            si = si + pj.w * s;
+        }
         // Only metal that has never melted repels: a particle that froze a moment ago may sit
         // closer to its liquid neighbours than r0, and a Lennard-Jones kick then throws them
         // out; the wall pressure alone holds liquid off resolidified metal.
@@ -89,5 +132,14 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             a = a + flow.lj_strength * (q6 * q6 - q6) / (len * len) * r;
         }
     }
-    acc[i] = vec4<f32>(a + flow.gravity, drho);
+    acc[i] = vec4<f32>(a + si + flow.gravity, drho);
+}
+
+// Pi . g for the surface stress Pi = sigma (|n| I - n n / |n|) of a normal n = (n, sigma).
+fn surface_stress(n: vec4<f32>, g: vec3<f32>) -> vec3<f32> {
+    let len = length(n.xyz);
+    if (len <= 0.0) {
+        return vec3<f32>(0.0);
+    }
+    return n.w * (len * g - n.xyz * (dot(n.xyz, g) / len));
 }

@@ -3,6 +3,9 @@
 // particle, p_w = sum_f (p_f + rho_f g . (r_w - r_f)) W_wf / sum_f W_wf, and never below p0.
 // The solid itself does not move or compress; this is the boundary condition its liquid
 // neighbours feel, for the solids next to moving particles (the index list wall_idx).
+// With the laminar viscous term (VISCOUS) the same average of the velocities gives the no-slip
+// ghost velocity a solid presents to its liquid neighbours (Adami et al. 2012):
+// u_w = 2 u_solid - sum_f u_f W_wf / sum_f W_wf, with u_solid = 0.
 #import index
 #import cells
 #import chunk
@@ -12,12 +15,14 @@
 
 // Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
 override AFTER_CLOCK: bool = false;
+override VISCOUS: bool = false;
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read_write> pc: array<vec2<f32>>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(7) var<storage, read_write> wall_vel: array<vec4<f32>>;
 @group(0) @binding(17) var<storage, read> wall_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
@@ -34,6 +39,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let pi = pos[i].xyz;
     var sw = 0.0;
     var sp = 0.0;
+    var su = vec3<f32>(0.0);
     let a = nbr_offset[i] - chunk.base;
     let b = nbr_offset[i + 1u] - chunk.base;
     for (var k = a; k < b; k = k + 1u) {
@@ -47,13 +53,20 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         let w = kernel_w(length(d));
         if (w > 0.0) {
             sw = sw + w;
-            sp = sp + (pc[j].x + vel[j].w * dot(flow.gravity, d)) * w;
+            let vj = vel[j];
+            sp = sp + (pc[j].x + vj.w * dot(flow.gravity, d)) * w;
+            if (VISCOUS) {
+                su = su + vj.xyz * w;
+            }
         }
     }
     let p0 = flow.ambient_pressure;
     var p = p0;
     if (sw > 0.0) {
         p = max(sp / sw, p0);
+        if (VISCOUS) {
+            wall_vel[i] = vec4<f32>(-su / sw, 0.0);
+        }
     }
     pc[i] = vec2<f32>(p, pc[i].y);
 }

@@ -32,7 +32,9 @@ struct FlowParams {
     // kernels run over)
     mobile: u32,
     walls: u32,
-    _pad: u32,
+    // the viscous and capillary step limit (s), 0: none (model "metal": 0.125 h^2 / nu and
+    // 0.25 sqrt(rho h^3 / (2 pi sigma)))
+    dt_limit: f32,
 }
 
 // flow_flags[0]: a rebuild is pending (set during a step by the corrector); [1]: halted (no

@@ -15,6 +15,13 @@ struct Material {
     gas: vec4<f32>,
     // x: thermal slope A of the liquid density (kg/(m^3 K)), y: gas constant R/M (J/(kg K))
     extra: vec4<f32>,
+    // x: liquid dynamic viscosity (Pa s), y: surface tension at T_m (N/m), z: its slope
+    // d sigma / dT (N/(m K))
+    fluid: vec4<f32>,
+}
+
+fn surface_tension(m: Material, t: f32) -> f32 {
+    return max(m.fluid.y + m.fluid.z * (t - m.melt.x), 0.0);
 }
 
 @group(0) @binding(20) var<storage, read> materials: array<Material>;

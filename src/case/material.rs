@@ -50,6 +50,12 @@ pub struct Material {
     pub gas_conductivity: f64,
     /// molar mass (kg/mol)
     pub molar_mass: f64,
+    /// liquid dynamic viscosity (Pa s), if known (needed by `[flow] model = "metal"`)
+    pub liquid_viscosity: Option<f64>,
+    /// surface tension at the melting point (N/m), if known (needed by model "metal")
+    pub surface_tension: Option<f64>,
+    /// d sigma / dT (N/(m K))
+    pub surface_tension_slope: f64,
 }
 
 /// Universal gas constant (J/(mol K)).
@@ -91,6 +97,12 @@ pub fn iron() -> Material {
         gas_cp: 2.5 * GAS_CONSTANT / molar_mass,
         gas_conductivity: 26.0,
         molar_mass,
+        // Not in the seed (MODEL.md's handbook notes): liquid iron near its melting point.
+        liquid_viscosity: Some(5.8e-3),
+        surface_tension: Some(1.9),
+        // The slope depends on the sulphur and oxygen content (it even changes sign), so the
+        // built-in iron has none; give it in a case to drive Marangoni flow.
+        surface_tension_slope: 0.0,
     }
 }
 
@@ -211,6 +223,12 @@ impl Material {
             self.liquid_density
                 - self.liquid_density_slope * (t - self.melting_temperature).max(0.0)
         }
+    }
+
+    /// Surface tension at T (N/m): sigma_m + slope (T - T_m), never below 0.
+    pub fn surface_tension_at(&self, t: f64) -> f64 {
+        let s = self.surface_tension.unwrap_or(0.0);
+        (s + self.surface_tension_slope * (t - self.melting_temperature)).max(0.0)
     }
 
     /// Largest thermal diffusivity over the table and the liquid (m^2/s): sets the step size.

@@ -20,11 +20,35 @@ pub struct Body {
     pub counts: [u32; 3],
     /// lattice spacing along each axis (m): the extent over the count, within 0.5 dx of dx
     pub spacing: [f64; 3],
+    pub shape: spec::Shape,
 }
 
 impl Body {
     pub fn particles(&self) -> u64 {
-        self.counts.iter().map(|&c| c as u64).product()
+        match self.shape {
+            spec::Shape::Box => self.counts.iter().map(|&c| c as u64).product(),
+            spec::Shape::Ellipsoid => self.lattice().count() as u64,
+        }
+    }
+
+    /// The body's particle centres (m) in input order (x fastest): its box's lattice, half a
+    /// spacing inside the faces, and of an ellipsoid the points inside it.
+    pub fn lattice(&self) -> impl Iterator<Item = [f64; 3]> + '_ {
+        let [nx, ny, nz] = self.counts;
+        let centre: [f64; 3] = [0, 1, 2].map(|a| 0.5 * (self.min[a] + self.max[a]));
+        let semi: [f64; 3] = [0, 1, 2].map(|a| 0.5 * (self.max[a] - self.min[a]));
+        (0..nz)
+            .flat_map(move |k| (0..ny).flat_map(move |j| (0..nx).map(move |i| [i, j, k])))
+            .map(move |c| [0, 1, 2].map(|a| self.min[a] + (c[a] as f64 + 0.5) * self.spacing[a]))
+            .filter(move |x| match self.shape {
+                spec::Shape::Box => true,
+                spec::Shape::Ellipsoid => {
+                    (0..3)
+                        .map(|a| ((x[a] - centre[a]) / semi[a]).powi(2))
+                        .sum::<f64>()
+                        <= 1.0
+                }
+            })
     }
     pub fn thickness(&self) -> f64 {
         self.max[2] - self.min[2]

@@ -87,6 +87,14 @@ pub struct MaterialSpec {
     pub gas_conductivity: Option<f64>,
     /// kg/mol
     pub molar_mass: Option<f64>,
+    /// dynamic viscosity of the liquid (Pa s); the laminar viscous term of `[flow] model =
+    /// "metal"`
+    pub liquid_viscosity: Option<f64>,
+    /// surface tension of the liquid at the melting point (N/m), for `[flow] model = "metal"`
+    pub surface_tension: Option<f64>,
+    /// d sigma / dT (N/(m K)): the surface tension's temperature slope, which drives
+    /// Marangoni flow; default 0
+    pub surface_tension_slope: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -110,6 +118,18 @@ pub struct BodySpec {
     /// initial velocity of a liquid body (m/s)
     #[serde(default)]
     pub velocity: Option<[f64; 3]>,
+    /// "box" (the default) or "ellipsoid": the ellipsoid inscribed in the box (a drop)
+    #[serde(default)]
+    pub shape: Shape,
+}
+
+/// A body's shape within its box.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Shape {
+    #[default]
+    Box,
+    Ellipsoid,
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -294,10 +314,26 @@ pub enum DensityMethod {
     Summation,
 }
 
+/// Which melt physics the flow runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FlowModel {
+    /// the seed paper as printed: artificial viscosity alpha = 1, beta = 2, no laminar
+    /// viscosity, no surface tension
+    Seed,
+    /// a physical melt: the materials' `liquid_viscosity` (Morris et al. 1997) and
+    /// `surface_tension` (continuum surface stress), artificial viscosity only as much as
+    /// stability needs (alpha = 0.05, beta = 0)
+    Metal,
+}
+
 /// Melt-flow numerics (used when `physics.flow`).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Flow {
+    /// "seed" (the paper as printed) or "metal" (laminar viscosity and surface tension)
+    #[serde(default = "default_model")]
+    pub model: FlowModel,
     #[serde(default = "default_density")]
     pub density: DensityMethod,
     /// fastest flow expected (m/s); the artificial sound speed is 10 times it
@@ -313,22 +349,41 @@ pub struct Flow {
     /// heat step limits of [numerics] apply as well
     #[serde(default)]
     pub heat_every: Option<u32>,
-    /// Monaghan's artificial viscosity (seed eq. 3): the linear coefficient alpha
-    #[serde(default = "default_alpha")]
-    pub alpha: f64,
-    /// its quadratic coefficient beta
-    #[serde(default = "default_beta")]
-    pub beta: f64,
+    /// Monaghan's artificial viscosity (seed eq. 3): the linear coefficient alpha; default 1
+    /// under model "seed", 0.05 under "metal"
+    #[serde(default)]
+    pub alpha: Option<f64>,
+    /// its quadratic coefficient beta; default 2 under "seed", 0 under "metal"
+    #[serde(default)]
+    pub beta: Option<f64>,
     /// eps of mu_ij = h u.r / (r^2 + eps^2 h^2), which keeps it finite at r = 0
     #[serde(default = "default_eps")]
     pub eps: f64,
 }
 
-fn default_alpha() -> f64 {
-    1.0
+fn default_model() -> FlowModel {
+    FlowModel::Seed
 }
-fn default_beta() -> f64 {
-    2.0
+
+impl Flow {
+    /// The artificial viscosity's alpha: as given, else the model's.
+    pub fn alpha(&self) -> f64 {
+        self.alpha.unwrap_or(match self.model {
+            FlowModel::Seed => 1.0,
+            FlowModel::Metal => 0.05,
+        })
+    }
+    /// Its beta: as given, else the model's.
+    pub fn beta(&self) -> f64 {
+        self.beta.unwrap_or(match self.model {
+            FlowModel::Seed => 2.0,
+            FlowModel::Metal => 0.0,
+        })
+    }
+    /// Whether the laminar viscous term and surface tension run.
+    pub fn physical_melt(&self) -> bool {
+        self.model == FlowModel::Metal
+    }
 }
 fn default_eps() -> f64 {
     0.1
@@ -344,13 +399,14 @@ fn default_skin() -> f64 {
 impl Default for Flow {
     fn default() -> Self {
         Flow {
+            model: default_model(),
             density: default_density(),
             expected_velocity: None,
             sound_speed: None,
             skin: default_skin(),
             heat_every: None,
-            alpha: default_alpha(),
-            beta: default_beta(),
+            alpha: None,
+            beta: None,
             eps: default_eps(),
         }
     }

@@ -129,8 +129,8 @@ fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
 /// Flow, physics, weld and output keys.
 fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     let f = &spec.flow;
-    c.non_negative("flow.alpha", f.alpha);
-    c.non_negative("flow.beta", f.beta);
+    c.non_negative("flow.alpha", f.alpha());
+    c.non_negative("flow.beta", f.beta());
     c.positive("flow.eps", f.eps);
     if let Some(v) = f.expected_velocity {
         c.positive("flow.expected_velocity", v);
@@ -165,6 +165,33 @@ fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
             "output.image_width",
             format!("must be in [64, 8192], got {}", spec.output.image_width),
         );
+    }
+}
+
+/// `[flow] model = "metal"` needs the viscosity and surface tension of every material that can
+/// flow (a body that is not rigid).
+fn check_melt_properties(c: &mut Checker, spec: &CaseFile, bodies: &[Body], mats: &[Material]) {
+    if !(spec.physics.flow && spec.flow.physical_melt()) {
+        return;
+    }
+    let mut seen = Vec::new();
+    for b in bodies.iter().filter(|b| !b.rigid) {
+        if seen.contains(&b.material) {
+            continue;
+        }
+        seen.push(b.material);
+        let m = &mats[b.material];
+        for (f, v) in [
+            ("liquid_viscosity", m.liquid_viscosity),
+            ("surface_tension", m.surface_tension),
+        ] {
+            if v.is_none() {
+                c.fail(
+                    format!("materials.{}.{f}", m.name),
+                    "missing: [flow] model = \"metal\" needs it for every material that can melt (or use model = \"seed\")",
+                );
+            }
+        }
     }
 }
 
@@ -291,6 +318,13 @@ fn resolve_bodies(
                 spacing[a] = ext / k;
             }
         }
+        if b.shape == spec::Shape::Ellipsoid && b.fixed_temperature.is_some() {
+            // The fixed-temperature face correction (heat_geometry.wgsl) knows boxes only.
+            c.fail(
+                format!("body[{i}].shape"),
+                "an ellipsoid cannot hold a fixed_temperature (give a box)",
+            );
+        }
         if let Some(mi) = mat {
             bodies.push(Body {
                 name: b.name.clone().unwrap_or_else(|| format!("body {i}")),
@@ -303,6 +337,7 @@ fn resolve_bodies(
                 velocity: b.velocity.unwrap_or([0.0; 3]),
                 counts,
                 spacing,
+                shape: b.shape,
             });
         }
     }
@@ -452,6 +487,7 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
     check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
+    check_melt_properties(&mut c, &spec, &bodies, &materials);
 
     if !c.errors.is_empty() {
         return Err(c.into_error(text, file));

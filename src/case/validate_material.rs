@@ -57,6 +57,12 @@ pub(super) fn resolve_material(
         gas_cp: prop!(gas_cp),
         gas_conductivity: prop!(gas_conductivity),
         molar_mass: prop!(molar_mass),
+        liquid_viscosity: m.liquid_viscosity.or(b.and_then(|b| b.liquid_viscosity)),
+        surface_tension: m.surface_tension.or(b.and_then(|b| b.surface_tension)),
+        surface_tension_slope: m
+            .surface_tension_slope
+            .or(b.map(|b| b.surface_tension_slope))
+            .unwrap_or(0.0),
     };
     let solid = m.solid.clone().or(base.map(|b| b.solid));
     if solid.is_none() {
@@ -121,6 +127,19 @@ fn check(c: &mut Checker, key: &dyn Fn(&str) -> String, mat: &Material) -> bool 
                 mat.melting_temperature, mat.boiling_temperature
             ),
         );
+        ok = false;
+    }
+    for (f, v) in [
+        ("liquid_viscosity", mat.liquid_viscosity),
+        ("surface_tension", mat.surface_tension),
+    ] {
+        if let Some(v) = v.filter(|v| !(v.is_finite() && *v >= 0.0)) {
+            c.fail(key(f), format!("must be a finite number >= 0, got {v}"));
+            ok = false;
+        }
+    }
+    if !mat.surface_tension_slope.is_finite() {
+        c.fail(key("surface_tension_slope"), "must be a finite number");
         ok = false;
     }
     let rho_at_boil = mat.liquid_density

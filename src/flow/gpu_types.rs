@@ -24,7 +24,7 @@ pub struct FlowParams {
     pub relax_time: f32,
     pub mobile: u32,
     pub walls: u32,
-    pub _pad: u32,
+    pub dt_limit: f32,
 }
 
 pub use crate::estimate::TAIT_GAMMA;
@@ -67,8 +67,8 @@ pub fn flow_params(case: &Case) -> FlowParams {
         lj_range: (LJ_RANGE * case.dx()) as f32,
         gravity: [0.0, 0.0, g as f32],
         ambient_pressure: case.spec.physics.ambient_pressure as f32,
-        alpha: f.alpha as f32,
-        beta: f.beta as f32,
+        alpha: f.alpha() as f32,
+        beta: f.beta() as f32,
         eps: f.eps as f32,
         rebuild_displacement2: (0.5 * skin).powi(2) as f32,
         summation: (f.density == DensityMethod::Summation) as u32,
@@ -78,8 +78,43 @@ pub fn flow_params(case: &Case) -> FlowParams {
         relax_time: relax_time(case) as f32,
         mobile: 0,
         walls: 0,
-        _pad: 0,
+        dt_limit: melt_dt_limit(case).map_or(0.0, |l| l.0 as f32),
     }
+}
+
+/// The step limit of model "metal" (s) and what sets it: viscous diffusion over a smoothing
+/// length, 0.125 h^2 / nu (Morris et al. 1997), or the capillary wave across it,
+/// 0.25 sqrt(rho h^3 / (2 pi sigma)) (Brackbill et al. 1992), for the most viscous and most
+/// tense of the materials that can flow, at their lightest liquid density. None under "seed".
+pub fn melt_dt_limit(case: &Case) -> Option<(f64, &'static str)> {
+    if !case.spec.flow.physical_melt() {
+        return None;
+    }
+    let h = case.h;
+    let mut best: Option<(f64, &'static str)> = None;
+    let mut take = |dt: f64, what: &'static str| {
+        if dt.is_finite() && dt > 0.0 && best.is_none_or(|b| dt < b.0) {
+            best = Some((dt, what));
+        }
+    };
+    for b in case.bodies.iter().filter(|b| !b.rigid) {
+        let m = &case.materials[b.material];
+        let rho = m.reference_density(m.boiling_temperature, 1.0).max(1e-9);
+        let mu = m.liquid_viscosity.unwrap_or(0.0);
+        if mu > 0.0 {
+            take(0.125 * h * h * rho / mu, "viscous");
+        }
+        let sigma = m
+            .surface_tension_at(m.melting_temperature)
+            .max(m.surface_tension_at(m.boiling_temperature));
+        if sigma > 0.0 {
+            take(
+                0.25 * (rho * h.powi(3) / (2.0 * std::f64::consts::PI * sigma)).sqrt(),
+                "capillary",
+            );
+        }
+    }
+    best
 }
 
 #[cfg(test)]
@@ -108,7 +143,7 @@ mod tests {
                 relax_time,
                 mobile,
                 walls,
-                _pad
+                dt_limit
             ]
         );
     }

@@ -32,9 +32,27 @@ struct Twice {
 
 impl Twice {
     fn new(gpu: &Gpu, stage: &str) -> Twice {
+        Twice::with(gpu, stage, &[])
+    }
+
+    /// With further pipeline constants (the physics a stage includes).
+    fn with(gpu: &Gpu, stage: &str, constants: &[(&str, f64)]) -> Twice {
+        let pick = |after: f64| {
+            let mut c = vec![("AFTER_CLOCK", after)];
+            c.extend_from_slice(constants);
+            gpu.kernel(stage, &c)
+        };
         Twice {
-            before: gpu.kernel(stage, &[("AFTER_CLOCK", 0.0)]),
-            after: gpu.kernel(stage, &[("AFTER_CLOCK", 1.0)]),
+            before: pick(0.0),
+            after: pick(1.0),
+        }
+    }
+
+    fn pick(&self, k: usize) -> &Rc<Kernel> {
+        if k == 0 {
+            &self.before
+        } else {
+            &self.after
         }
     }
 }
@@ -44,6 +62,8 @@ struct Kernels {
     density: Twice,
     forces: Twice,
     wall: Twice,
+    /// surface normals, with surface tension only
+    normal: Option<Twice>,
     dt: Rc<Kernel>,
     clock: Rc<Kernel>,
     predict: Rc<Kernel>,
@@ -72,6 +92,7 @@ struct SubsetBound {
     density: [PairBindings; 2],
     forces: [PairBindings; 2],
     wall: [PairBindings; 2],
+    normal: Option<[PairBindings; 2]>,
 }
 
 /// Why a batch of flow steps ended.
@@ -104,6 +125,10 @@ pub struct FlowSolver {
     vel0: wgpu::Buffer,
     pos0: wgpu::Buffer,
     pos_build: wgpu::Buffer,
+    /// the no-slip velocity solids present to the laminar viscous term (model "metal")
+    wall_vel: wgpu::Buffer,
+    /// surface normal and surface tension of the moving particles (model "metal")
+    normal: wgpu::Buffer,
     mark_mobile: wgpu::Buffer,
     mark_wall: wgpu::Buffer,
     mobile_idx: wgpu::Buffer,
@@ -128,6 +153,12 @@ impl FlowSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32) -> FlowSolver {
         let params = flow_params(case);
         let v4 = |label: &str| buffer::storage_zeroed(gpu, label, n as u64 * 16);
+        // The physics a scene runs: model "metal" adds the laminar viscous term and the
+        // surface stress; "seed" allocates and dispatches neither.
+        let melt = case.spec.flow.physical_melt();
+        let switch = |on: bool| if on { 1.0 } else { 0.0 };
+        let melt_array =
+            |label: &str| buffer::storage_zeroed(gpu, label, if melt { n as u64 * 16 } else { 16 });
         let words = |label: &str, k: u64| buffer::storage_zeroed(gpu, label, k * 4);
         let mark_mobile = words("mark mobile", n as u64 + 1);
         let mark_wall = words("mark wall", n as u64 + 1);
@@ -147,6 +178,8 @@ impl FlowSolver {
             vel0: v4("vel0"),
             pos0: v4("pos0"),
             pos_build: v4("pos at build"),
+            wall_vel: melt_array("wall ghost velocity"),
+            normal: melt_array("surface normal"),
             mark_mobile,
             mark_wall,
             mobile_idx: words("mobile indices", n as u64),
@@ -159,8 +192,13 @@ impl FlowSolver {
             k: Kernels {
                 eos: Twice::new(gpu, "flow_eos"),
                 density: Twice::new(gpu, "flow_density"),
-                forces: Twice::new(gpu, "flow_forces"),
-                wall: Twice::new(gpu, "flow_wall_pressure"),
+                forces: Twice::with(
+                    gpu,
+                    "flow_forces",
+                    &[("VISCOUS", switch(melt)), ("CAPILLARY", switch(melt))],
+                ),
+                wall: Twice::with(gpu, "flow_wall_pressure", &[("VISCOUS", switch(melt))]),
+                normal: melt.then(|| Twice::new(gpu, "flow_normal")),
                 dt: gpu.kernel("flow_dt", &[]),
                 clock: gpu.kernel("flow_clock", &[]),
                 predict: gpu.kernel("flow_predict", &[]),
@@ -205,6 +243,8 @@ impl FlowSolver {
             ("vel0", (&self.vel0).into()),
             ("pos0", (&self.pos0).into()),
             ("pos_build", (&self.pos_build).into()),
+            ("wall_vel", (&self.wall_vel).into()),
+            ("normal", (&self.normal).into()),
             ("mark_mobile", (&self.mark_mobile).into()),
             ("mark_wall", (&self.mark_wall).into()),
             ("mobile_idx", (&self.mobile_idx).into()),
@@ -326,6 +366,11 @@ impl FlowSolver {
             density: both(&self.k.density, &mobile, self.mobile),
             forces: both(&self.k.forces, &mobile, self.mobile),
             wall: both(&self.k.wall, &walls, self.walls),
+            normal: self
+                .k
+                .normal
+                .as_ref()
+                .map(|t| both(t, &mobile, self.mobile)),
         });
     }
 
@@ -351,19 +396,15 @@ impl FlowSolver {
     fn record_rates(&self, rec: &mut Recorder, k: usize) {
         let b = self.b.as_ref().unwrap();
         let sb = self.sb.as_ref().unwrap();
-        let pick = |t: &Twice| {
-            if k == 0 {
-                t.before.clone()
-            } else {
-                t.after.clone()
-            }
-        };
         if self.summation {
-            sb.density[k].record(rec, &pick(&self.k.density));
+            sb.density[k].record(rec, self.k.density.pick(k));
         }
-        rec.dispatch(&pick(&self.k.eos), &b.eos[k], self.mobile);
-        sb.wall[k].record(rec, &pick(&self.k.wall));
-        sb.forces[k].record(rec, &pick(&self.k.forces));
+        rec.dispatch(self.k.eos.pick(k), &b.eos[k], self.mobile);
+        sb.wall[k].record(rec, self.k.wall.pick(k));
+        if let (Some(t), Some(nb)) = (&self.k.normal, &sb.normal) {
+            nb[k].record(rec, t.pick(k));
+        }
+        sb.forces[k].record(rec, self.k.forces.pick(k));
     }
 
     fn record_step(&self, rec: &mut Recorder) {

@@ -12,6 +12,7 @@ pub struct MaterialGpu {
     pub liquid: [f32; 4],
     pub gas: [f32; 4],
     pub extra: [f32; 4],
+    pub fluid: [f32; 4],
 }
 
 /// Materials and their table rows (T, cp, conductivity, H at T) as the GPU reads them.
@@ -52,6 +53,12 @@ pub fn materials_gpu(materials: &[Material]) -> (Vec<MaterialGpu>, Vec<[f32; 4]>
                 m.liquid_density_slope as f32,
                 (crate::case::material::GAS_CONSTANT / m.molar_mass) as f32,
                 0.0,
+                0.0,
+            ],
+            fluid: [
+                m.liquid_viscosity.unwrap_or(0.0) as f32,
+                m.surface_tension.unwrap_or(0.0) as f32,
+                m.surface_tension_slope as f32,
                 0.0,
             ],
         });
@@ -112,7 +119,7 @@ mod tests {
             MaterialGpu,
             "heat_state",
             "Material",
-            [table, melt, liquid, gas, extra]
+            [table, melt, liquid, gas, extra, fluid]
         );
         assert_wgsl_layout!(
             HeatParams,

@@ -49,7 +49,8 @@ pub fn fill(case: &Case) -> ParticleSet {
         // A liquid column under gravity starts in hydrostatic balance: the Tait density for the
         // pressure rho g (depth below the body's top), so it need not settle from a jolt.
         let liquid = !(t0 < m.melting_temperature || b.rigid || b.fixed_temperature.is_some());
-        let hydrostatic = liquid && case.spec.physics.flow && case.gravity;
+        // (Periodic in z, a column has no top: it falls freely, and no hydrostatic state.)
+        let hydrostatic = liquid && case.spec.physics.flow && case.gravity && !case.periodic[2];
         let c0 = crate::estimate::sound_speed(case);
         let gamma = crate::estimate::TAIT_GAMMA;
         let tait_b = m.liquid_density * c0 * c0 / gamma;
@@ -71,26 +72,19 @@ pub fn fill(case: &Case) -> ParticleSet {
         let info =
             f | (bi as u32) << flags::BODY_SHIFT | (b.material as u32) << flags::MATERIAL_SHIFT;
         let first = p.pos.len() as u32;
-        let [nx, ny, nz] = b.counts;
-        for k in 0..nz {
-            for j in 0..ny {
-                for i in 0..nx {
-                    let c = [i, j, k];
-                    let x: [f64; 3] =
-                        [0, 1, 2].map(|a| b.min[a] + (c[a] as f64 + 0.5) * b.spacing[a] - o[a]);
-                    let r = density_at(x[2] + o[2]);
-                    let mass = (r * volume) as f32;
-                    p.pos.push([x[0] as f32, x[1] as f32, x[2] as f32, mass]);
-                    p.vel.push([
-                        b.velocity[0] as f32,
-                        b.velocity[1] as f32,
-                        b.velocity[2] as f32,
-                        r as f32,
-                    ]);
-                    p.temperature.push(t0 as f32);
-                    p.info.push(info);
-                }
-            }
+        for xa in b.lattice() {
+            let x: [f64; 3] = [0, 1, 2].map(|a| xa[a] - o[a]);
+            let r = density_at(xa[2]);
+            let mass = (r * volume) as f32;
+            p.pos.push([x[0] as f32, x[1] as f32, x[2] as f32, mass]);
+            p.vel.push([
+                b.velocity[0] as f32,
+                b.velocity[1] as f32,
+                b.velocity[2] as f32,
+                r as f32,
+            ]);
+            p.temperature.push(t0 as f32);
+            p.info.push(info);
         }
         p.body_ranges.push((first, p.pos.len() as u32 - first));
     }

@@ -17,7 +17,24 @@ latent_heat_vaporisation = 2.26e6
 gas_cp = 2000.0
 gas_conductivity = 0.02
 molar_mass = 0.018
+liquid_viscosity = 1e-3
+surface_tension = 0.072
 "#;
+
+/// A constant-property liquid for the laminar-viscosity and surface-tension tests: liquid at
+/// room temperature, density 1000 kg/m^3, the given viscosity (Pa s) and surface tension (N/m).
+pub fn test_liquid(name: &str, viscosity: f64, surface_tension: f64) -> String {
+    WATER
+        .replace("[materials.water]", &format!("[materials.{name}]"))
+        .replace(
+            "liquid_viscosity = 1e-3",
+            &format!("liquid_viscosity = {viscosity:e}"),
+        )
+        .replace(
+            "surface_tension = 0.072",
+            &format!("surface_tension = {surface_tension:e}"),
+        )
+}
 
 /// A steel-like material with constant properties (8000 kg/m^3, cp 500 J/(kg K), conductivity
 /// 50 W/(m K), diffusivity 1.25e-5 m^2/s) that never melts at the temperatures of a conduction

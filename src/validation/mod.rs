@@ -5,5 +5,6 @@ pub mod dambreak;
 pub mod dambreak3d;
 pub mod erfc_bar;
 pub mod materials;
+pub mod melt;
 pub mod special;
 pub mod tank;

@@ -9,6 +9,7 @@ mod density_lattice;
 mod faults;
 mod flow_dambreak;
 mod flow_freezing;
+mod flow_melt;
 mod flow_multirate;
 mod flow_tank;
 mod heat_1d;

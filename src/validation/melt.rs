@@ -1,0 +1,143 @@
+//! Cases for the physical melt of `[flow] model = "metal"` with analytic answers: plane
+//! Poiseuille flow (the laminar viscous term), a drop at rest (Laplace's pressure jump) and an
+//! oscillating drop (Rayleigh's period). Shared by the tests and the README's figures.
+
+use super::materials::test_liquid;
+
+/// Plane Poiseuille flow: liquid between two rigid walls at x = +-`half_width`, driven down
+/// by gravity, periodic in y and z, `per_width` particles across the channel, from rest for
+/// `end` seconds. Its steady profile is u_z(x) = -g (L^2 - x^2) / (2 nu).
+pub fn poiseuille_case(half_width: f64, per_width: u32, viscosity: f64, end: f64) -> String {
+    let dx = 2.0 * half_width / per_width as f64;
+    let wall = 3.0 * dx;
+    let (l, y, z) = (half_width, 3.0 * dx, 6.0 * dx);
+    let nu = viscosity / 1000.0;
+    let u_max = crate::estimate::GRAVITY * l * l / (2.0 * nu);
+    format!(
+        r#"
+title = "plane Poiseuille flow, {per_width} particles across"
+[domain]
+min = [{mw}, 0.0, 0.0]
+max = [{pw}, {y}, {z}]
+periodic = ["y", "z"]
+
+{liquid}
+
+[[body]]
+name = "liquid"
+min = [{ml}, 0.0, 0.0]
+max = [{l}, {y}, {z}]
+material = "liquid"
+initial_temperature = 300.0
+
+[[body]]
+name = "left wall"
+min = [{mw}, 0.0, 0.0]
+max = [{ml}, {y}, {z}]
+material = "liquid"
+initial_temperature = 300.0
+rigid = true
+
+[[body]]
+name = "right wall"
+min = [{l}, 0.0, 0.0]
+max = [{pw}, {y}, {z}]
+material = "liquid"
+initial_temperature = 300.0
+rigid = true
+
+[physics]
+conduction = false
+flow = true
+gravity = true
+ambient_pressure = 0.0
+
+[numerics]
+dx = {dx}
+end_time = {end}
+
+[flow]
+model = "metal"
+alpha = 0.0
+sound_speed = {c0}
+
+[output]
+slices = false
+"#,
+        mw = -l - wall,
+        pw = l + wall,
+        ml = -l,
+        liquid = test_liquid("liquid", viscosity, 0.0),
+        c0 = 10.0 * u_max,
+    )
+}
+
+/// The steady Poiseuille velocity (m/s, along z) at x for the case above.
+pub fn poiseuille_velocity(half_width: f64, viscosity: f64, x: f64) -> f64 {
+    let nu = viscosity / 1000.0;
+    -crate::estimate::GRAVITY * (half_width * half_width - x * x) / (2.0 * nu)
+}
+
+/// A free drop in zero gravity: the ellipsoid with semi-axes `semi` (m) centred in a domain
+/// twice its size, spacing `dx`, of a liquid with the given viscosity and surface tension, for
+/// `end` seconds. The artificial sound speed keeps the Laplace pressure 2 sigma / R at 1% of
+/// the liquid's stiffness rho c0^2.
+pub fn drop_case(semi: [f64; 3], dx: f64, viscosity: f64, sigma: f64, end: f64) -> String {
+    let r = semi.iter().cloned().fold(f64::INFINITY, f64::min);
+    let c0 = (100.0 * 2.0 * sigma / (r * 1000.0)).sqrt();
+    let half = semi.map(|s| 2.0 * s);
+    format!(
+        r#"
+title = "free drop, semi-axes {semi:?} m, dx = {dx} m"
+[domain]
+min = [{mx}, {my}, {mz}]
+max = [{px}, {py}, {pz}]
+
+{liquid}
+
+[[body]]
+name = "drop"
+min = [{dx0}, {dy0}, {dz0}]
+max = [{dx1}, {dy1}, {dz1}]
+material = "liquid"
+initial_temperature = 300.0
+shape = "ellipsoid"
+
+[physics]
+conduction = false
+flow = true
+gravity = false
+ambient_pressure = 0.0
+
+[numerics]
+dx = {dx}
+end_time = {end}
+
+[flow]
+model = "metal"
+sound_speed = {c0}
+
+[output]
+slices = false
+"#,
+        mx = -half[0],
+        my = -half[1],
+        mz = -half[2],
+        px = half[0],
+        py = half[1],
+        pz = half[2],
+        dx0 = -semi[0],
+        dy0 = -semi[1],
+        dz0 = -semi[2],
+        dx1 = semi[0],
+        dy1 = semi[1],
+        dz1 = semi[2],
+        liquid = test_liquid("liquid", viscosity, sigma),
+    )
+}
+
+/// Rayleigh's period (s) of the l = 2 oscillation of an inviscid drop of radius `r`:
+/// omega^2 = l (l - 1) (l + 2) sigma / (rho r^3) = 8 sigma / (rho r^3).
+pub fn rayleigh_period(r: f64, sigma: f64, rho: f64) -> f64 {
+    2.0 * std::f64::consts::PI / (8.0 * sigma / (rho * r.powi(3))).sqrt()
+}
