@@ -3,8 +3,10 @@
 // liquid fraction give, with the time constant flow.relax_time: a heat step may melt a particle
 // whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
 // a pressure jump of order B that throws melt out at the sound speed; spread over 20 acoustic
-// times it swells the melt. A particle that is not a number, or leaves the domain, stops the run; one
-// that moved more than half the list's skin since the lists were built asks for a rebuild.
+// times it swells the melt. A particle that is not a number stops the run. One that leaves the
+// domain is an outflow (spatter, or melt running out of an open side): it stays where it
+// crossed the boundary, removed, and the run books its mass and energy (Simulation::audit).
+// One that moved more than half the list's skin since the lists were built asks for a rebuild.
 #import index
 #import params
 #import heat
@@ -15,7 +17,7 @@
 @group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
-@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(3) var<storage, read_write> info: array<u32>;
 @group(0) @binding(5) var<storage, read_write> rho_ref: array<f32>;
 @group(0) @binding(7) var<storage, read> thermal: array<vec4<f32>>;
 @group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
@@ -42,6 +44,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let i = mobile_idx[t];
+    // Left the domain earlier in this batch: the lists drop it after the batch.
+    if (has(info[i], REMOVED)) {
+        return;
+    }
     let dt = sim.dt_flow;
     let v0 = vel0[i];
     let a0 = acc0[i];
@@ -70,7 +76,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     if (any(p < vec3<f32>(0.0)) || any(p > len)) {
-        fail(2u, i);
+        info[i] = info[i] | REMOVED | OUTFLOW;
+        pos[i] = vec4<f32>(clamp(p, vec3<f32>(0.0), len), pos0[i].w);
+        vel[i] = vec4<f32>(0.0, 0.0, 0.0, rho);
+        atomicAdd(&flow_flags[FLAG_OUTFLOWS], 1u);
         return;
     }
     // Displacement since the lists were built, with periodic images taken into account.

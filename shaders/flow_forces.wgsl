@@ -11,10 +11,17 @@
 //   (Morris takes 0.01 h^2; on our lattice, h = 1.3 dx, it lowers the viscosity by 1.5%, and
 //   W'(r) / r stays finite at r = 0 without it),
 //   with a solid neighbour's velocity its no-slip ghost (flow_wall_pressure.wgsl);
-// - CAPILLARY: the continuum surface stress (Lafaurie et al. 1994) of the normals from
-//   flow_normal.wgsl, Pi = sigma (|n| I - n n / |n|), in the symmetric pair form
-//   du_i/dt += sum_j m_j (Pi_i / rho_i^2 + Pi_j / rho_j^2) . grad W: it conserves momentum
-//   exactly, and a varying sigma gives the Marangoni force with no separate term.
+// - CAPILLARY: surface tension as a continuum surface force (Brackbill et al. 1992),
+//   du_i/dt += sigma_i kappa_i n_i / rho_i, with n_i the kernel-sum normal of flow_normal.wgsl
+//   (its free-surface factor makes the force integrate to sigma kappa through the face) and
+//   kappa_i = -div n^ from the neighbours' unit normals, weighted by how much of a face each
+//   is, normalised by the tangential second moment so that a one-sided neighbourhood still
+//   gives the curvature, and taken out from the particle's layer to the face. Not the
+//   momentum-conserving stress form: in a drop at rest that form's noise in the bulk
+//   (|n| h ~ 0.1 where no face is) disordered the lattice and left the Laplace pressure 31%
+//   low; this form keeps the bulk at rest and the pressure within 5% (tests/suite/flow_melt.rs).
+//   The slope of sigma with T changes the force's size, not its direction: Marangoni's
+//   tangential force is not modelled.
 // acc[i] = (du/dt, d rho/dt), for the moving particles (the index list mobile_idx).
 #import index
 #import cells
@@ -36,6 +43,7 @@ override CAPILLARY: bool = false;
 @group(0) @binding(6) var<storage, read_write> acc: array<vec4<f32>>;
 @group(0) @binding(7) var<storage, read> wall_vel: array<vec4<f32>>;
 @group(0) @binding(8) var<storage, read> normal: array<vec4<f32>>;
+@group(0) @binding(9) var<storage, read> thermal: array<vec4<f32>>;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
@@ -64,6 +72,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     }
     var ni = vec4<f32>(0.0);
     var si = vec3<f32>(0.0);
+    var curv_d = 0.0;
+    var curv_t = 0.0;
     if (CAPILLARY) {
         ni = normal[i];
     }
@@ -116,12 +126,17 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             a = a + pj.w * (mu_i + mu_j) * dot(r, grad) / (vi.w * rho_j * (len * len + 0.001 * h * h))
                 * (vi.xyz - uj);
         }
-        if (CAPILLARY) {
-            var s = surface_stress(ni, grad) / (vi.w * vi.w);
-            if (has(infj, MOBILE)) {
-                s = s + surface_stress(normal[j], grad) / (vj.w * vj.w);
+        if (CAPILLARY && has(infj, MOBILE)) {
+            let nj = normal[j];
+            let lj = length(nj.xyz);
+            let wj = min(lj * h, 1.0);
+            if (wj > 0.05) {
+                let vol = wj * pj.w / vj.w;
+                let ui = ni.xyz / max(length(ni.xyz), 1e-30);
+                curv_d = curv_d + vol * dot(nj.xyz / lj - ui, grad);
+                let rn = dot(r, ui);
+                curv_t = curv_t - vol * kernel_dw(len) / len * (len * len - rn * rn);
             }
-            si = si + pj.w * s;
         }
         // Only metal that has never melted repels: a particle that froze a moment ago may sit
         // closer to its liquid neighbours than r0, and a Lennard-Jones kick then throws them
@@ -132,14 +147,15 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             a = a + flow.lj_strength * (q6 * q6 - q6) / (len * len) * r;
         }
     }
+    if (CAPILLARY && curv_t > 0.0 && length(ni.xyz) * h > 0.05) {
+        // n points into the liquid: the curvature of a convex face is positive.
+        // The curvature at the particle's own layer, taken out to the face ni.w deeper,
+        // k / (1 + k d / 2): a particle one layer inside a drop of radius R sees 2 / (R - d).
+        let local = -2.0 * curv_d / curv_t;
+        let kappa = clamp(local / max(1.0 + 0.5 * local * ni.w, 0.5), -2.0 / h, 2.0 / h);
+        let sigma = surface_tension(materials[material_of(info[i])], thermal[i].x);
+        si = sigma * kappa * ni.xyz / vi.w;
+    }
     acc[i] = vec4<f32>(a + si + flow.gravity, drho);
 }
 
-// Pi . g for the surface stress Pi = sigma (|n| I - n n / |n|) of a normal n = (n, sigma).
-fn surface_stress(n: vec4<f32>, g: vec3<f32>) -> vec3<f32> {
-    let len = length(n.xyz);
-    if (len <= 0.0) {
-        return vec3<f32>(0.0);
-    }
-    return n.w * (len * g - n.xyz * (dot(n.xyz, g) / len));
-}

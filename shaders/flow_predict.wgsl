@@ -8,6 +8,7 @@
 @group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
 @group(0) @binding(8) var<storage, read> sim: SimState;
 @group(0) @binding(9) var<storage, read_write> pos0: array<vec4<f32>>;
@@ -24,6 +25,10 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let i = mobile_idx[t];
+    // Left the domain (flow_correct.wgsl): it stays where it crossed the boundary.
+    if (has(info[i], REMOVED)) {
+        return;
+    }
     let dt = sim.dt_flow;
     let p = pos[i];
     let v = vel[i];

@@ -35,6 +35,9 @@ const BYTES_PER_PARTICLE: u64 = 3 * 16 + 2 * 8 + 6 * 4 + 32 + 6 * 4 + 16 + 4 * 4
 /// positions at the last list build (16 each), pressure and sound speed (8), the mobile and
 /// wall marks and index lists (4 each).
 const BYTES_PER_PARTICLE_FLOW: u64 = 5 * 16 + 8 + 4 * 4;
+/// With `[flow] model = "metal"`: the solids' no-slip ghost velocity and the surface normal
+/// (16 each).
+const BYTES_PER_PARTICLE_MELT: u64 = 2 * 16;
 /// Per neighbour-list entry: the entry, the pair's heat coefficient and its geometry (4 each).
 const BYTES_PER_PAIR: u64 = 12;
 
@@ -45,7 +48,10 @@ pub fn gpu_memory_bytes(case: &Case) -> u64 {
     let flow = case.spec.physics.flow;
     let radius = case.list_radius();
     let pairs = crate::neighbours::list_entries_per_particle(radius, case.h) as u64;
-    let per_particle = BYTES_PER_PARTICLE + if flow { BYTES_PER_PARTICLE_FLOW } else { 0 };
+    let melt = flow && case.spec.flow.physical_melt();
+    let per_particle = BYTES_PER_PARTICLE
+        + if flow { BYTES_PER_PARTICLE_FLOW } else { 0 }
+        + if melt { BYTES_PER_PARTICLE_MELT } else { 0 };
     let cells: u64 = {
         let l = case.domain_length();
         (0..3)

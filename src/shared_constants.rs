@@ -18,6 +18,9 @@ pub mod flags {
     pub const MOBILE: u32 = 16;
     /// a solid particle with a moving neighbour (it carries a wall pressure)
     pub const NEAR_LIQUID: u32 = 32;
+    /// left the domain moving with the flow: removed (with REMOVED), its mass and energy
+    /// booked as outflow
+    pub const OUTFLOW: u32 = 64;
     pub const BODY_SHIFT: u32 = 8;
     pub const MATERIAL_SHIFT: u32 = 16;
 }
@@ -83,14 +86,15 @@ modes! {
 }
 
 /// Slots of the flow flags (`flow_flags` in WGSL): a rebuild is pending; halted; error code
-/// (1: not a number, 2: a particle left the domain); 1 + the input index of the particle at
-/// fault; the clock reached its target.
+/// (1: not a number); 1 + the input index of the particle at fault; the clock reached its
+/// target; the particles that left the domain in this batch.
 pub mod flow_flags {
     pub const PENDING: u32 = 0;
     pub const HALT: u32 = 1;
     pub const ERROR: u32 = 2;
     pub const PARTICLE: u32 = 3;
     pub const TARGET: u32 = 4;
+    pub const OUTFLOWS: u32 = 5;
 }
 
 /// One value per mode of `M`, indexed by the mode.
@@ -133,6 +137,7 @@ pub fn wgsl_prelude() -> String {
         ("REMOVED", REMOVED),
         ("MOBILE", MOBILE),
         ("NEAR_LIQUID", NEAR_LIQUID),
+        ("OUTFLOW", OUTFLOW),
         ("BODY_SHIFT", BODY_SHIFT),
         ("MATERIAL_SHIFT", MATERIAL_SHIFT),
         ("FLAG_PENDING", flow_flags::PENDING),
@@ -140,6 +145,7 @@ pub fn wgsl_prelude() -> String {
         ("FLAG_ERROR", flow_flags::ERROR),
         ("FLAG_PARTICLE", flow_flags::PARTICLE),
         ("FLAG_TARGET", flow_flags::TARGET),
+        ("FLAG_OUTFLOWS", flow_flags::OUTFLOWS),
     ] {
         line(n, v);
     }

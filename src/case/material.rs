@@ -101,7 +101,7 @@ pub fn iron() -> Material {
         liquid_viscosity: Some(5.8e-3),
         surface_tension: Some(1.9),
         // The slope depends on the sulphur and oxygen content (it even changes sign), so the
-        // built-in iron has none; give it in a case to drive Marangoni flow.
+        // built-in iron has none.
         surface_tension_slope: 0.0,
     }
 }

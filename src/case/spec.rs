@@ -92,8 +92,8 @@ pub struct MaterialSpec {
     pub liquid_viscosity: Option<f64>,
     /// surface tension of the liquid at the melting point (N/m), for `[flow] model = "metal"`
     pub surface_tension: Option<f64>,
-    /// d sigma / dT (N/(m K)): the surface tension's temperature slope, which drives
-    /// Marangoni flow; default 0
+    /// d sigma / dT (N/(m K)): the surface tension's temperature slope; default 0 (it scales
+    /// the capillary force with temperature; the tangential Marangoni force is not modelled)
     pub surface_tension_slope: Option<f64>,
 }
 
@@ -322,7 +322,7 @@ pub enum FlowModel {
     /// viscosity, no surface tension
     Seed,
     /// a physical melt: the materials' `liquid_viscosity` (Morris et al. 1997) and
-    /// `surface_tension` (continuum surface stress), artificial viscosity only as much as
+    /// `surface_tension` (continuum surface force), artificial viscosity only as much as
     /// stability needs (alpha = 0.05, beta = 0)
     Metal,
 }

@@ -23,6 +23,7 @@ const FLAG_PENDING: usize = flow_flags::PENDING as usize;
 const FLAG_ERROR: usize = flow_flags::ERROR as usize;
 const FLAG_PARTICLE: usize = flow_flags::PARTICLE as usize;
 const FLAG_TARGET: usize = flow_flags::TARGET as usize;
+const FLAG_OUTFLOWS: usize = flow_flags::OUTFLOWS as usize;
 
 /// A kernel used before and after the clock in a step: two pipelines.
 struct Twice {
@@ -145,6 +146,8 @@ pub struct FlowSolver {
     staging: Staging,
     /// steps per submission, adapted to the last step size
     batch: u32,
+    /// particles that left the domain in the last batch (removed, booked as outflow)
+    pub outflows: u32,
 }
 
 const SIM_BYTES: u64 = std::mem::size_of::<SimState>() as u64;
@@ -154,7 +157,7 @@ impl FlowSolver {
         let params = flow_params(case);
         let v4 = |label: &str| buffer::storage_zeroed(gpu, label, n as u64 * 16);
         // The physics a scene runs: model "metal" adds the laminar viscous term and the
-        // surface stress; "seed" allocates and dispatches neither.
+        // capillary force; "seed" allocates and dispatches neither.
         let melt = case.spec.flow.physical_melt();
         let switch = |on: bool| if on { 1.0 } else { 0.0 };
         let melt_array =
@@ -212,6 +215,7 @@ impl FlowSolver {
             sb: None,
             staging: Staging::new(gpu, 32 + SIM_BYTES),
             batch: 4,
+            outflows: 0,
         }
     }
 
@@ -453,6 +457,7 @@ impl FlowSolver {
         let words: Vec<u32> = self.staging.read(gpu, 32 + SIM_BYTES);
         let flags = &words[..8];
         let sim: SimState = *bytemuck::from_bytes(bytemuck::cast_slice(&words[8..]));
+        self.outflows = flags[FLAG_OUTFLOWS];
         if flags[FLAG_ERROR] != 0 {
             return Err(FlowFault {
                 code: flags[FLAG_ERROR],

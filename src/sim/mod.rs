@@ -41,7 +41,10 @@ pub struct Energy {
     pub boundary_j: f64,
     pub evaporated_j: f64,
     pub evaporated_mass_kg: f64,
-    /// |absorbed + boundary - enthalpy change - evaporated| / the largest of them
+    /// what left the domain with the flow: the enthalpy it carried over its start (J), its mass
+    pub outflow_j: f64,
+    pub outflow_mass_kg: f64,
+    /// |absorbed + boundary - enthalpy change - evaporated - outflow| / the largest of them
     pub balance_rel_error: f64,
 }
 
@@ -297,6 +300,12 @@ impl Simulation {
                     let flow = self.flow.as_mut().unwrap();
                     flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
                     self.heat_geometry = Geometry::Stale;
+                } else if self.flow.as_ref().unwrap().outflows > 0 {
+                    // Particles left the domain: they leave the index lists and the heat
+                    // geometry (a hole, as evaporation leaves).
+                    let flow = self.flow.as_mut().unwrap();
+                    flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
+                    self.heat_geometry = Geometry::Stale;
                 } else if self.heat_geometry == Geometry::Current {
                     self.heat_geometry = Geometry::MeltMoved;
                 }
@@ -344,6 +353,9 @@ impl Simulation {
                 self.rebuilds += 1;
                 let flow = self.flow.as_mut().unwrap();
                 flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
+            } else if self.flow.as_ref().unwrap().outflows > 0 {
+                let flow = self.flow.as_mut().unwrap();
+                flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
             }
         }
         Ok(())
@@ -398,6 +410,7 @@ impl Simulation {
         e.boundary_j = SimState::value(s.boundary);
         e.evaporated_j = SimState::value(s.evaporated);
         e.evaporated_mass_kg = SimState::value(s.evaporated_mass);
+        (e.outflow_j, e.outflow_mass_kg) = self.outflow(gpu);
         e.enthalpy_change_j = stored;
         let scale = e
             .absorbed_j
@@ -405,10 +418,34 @@ impl Simulation {
             .max(e.boundary_j.abs())
             .max(stored.abs())
             .max(1e-300);
-        e.balance_rel_error = (e.absorbed_j + e.boundary_j - stored - e.evaporated_j).abs() / scale;
+        e.balance_rel_error =
+            (e.absorbed_j + e.boundary_j - stored - e.evaporated_j - e.outflow_j).abs() / scale;
         a.max_temperature_now = now;
         a.peak_temperature = (s.peak_temperature as f64).max(now);
         a
+    }
+
+    /// What left the domain with the flow (flag OUTFLOW): its enthalpy over its start (J) and
+    /// its mass (kg), summed on the CPU (removed particles keep their state where they left).
+    fn outflow(&self, gpu: &Gpu) -> (f64, f64) {
+        if self.flow.is_none() {
+            return (0.0, 0.0);
+        }
+        let n = self.state.n as u64;
+        let info: Vec<u32> = buffer::read(gpu, &self.state.info, 0, n);
+        let out: Vec<usize> = (0..info.len())
+            .filter(|&i| info[i] & crate::shared_constants::flags::OUTFLOW != 0)
+            .collect();
+        if out.is_empty() {
+            return (0.0, 0.0);
+        }
+        let pos: Vec<[f32; 4]> = buffer::read(gpu, &self.state.pos, 0, n);
+        let h: Vec<[f32; 2]> = buffer::read(gpu, &self.state.enthalpy, 0, n);
+        let h0: Vec<f32> = buffer::read(gpu, &self.state.enthalpy0, 0, n);
+        out.iter().fold((0.0, 0.0), |(e, m), &i| {
+            let mass = pos[i][3] as f64;
+            (e + mass * (h[i][0] as f64 - h0[i] as f64), m + mass)
+        })
     }
 
     /// Energy each body has given to the rest through its fixed temperature so far (J); zero

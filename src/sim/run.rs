@@ -149,6 +149,8 @@ fn summary_at(
             boundary_by_body: sim.boundary_by_body(gpu),
             evaporated: e.evaporated_j,
             evaporated_mass: e.evaporated_mass_kg,
+            outflow: e.outflow_j,
+            outflow_mass: e.outflow_mass_kg,
             balance_rel_error: e.balance_rel_error,
         },
         heat: HeatSummary {

@@ -25,7 +25,13 @@ pub struct EnergySummary {
     pub evaporated: f64,
     #[serde(rename = "evaporated_mass_kg")]
     pub evaporated_mass: f64,
-    /// |absorbed + boundary - enthalpy_change - evaporated| / the largest of those terms
+    /// enthalpy carried out of the domain by the flow (spatter, melt running out) (J)
+    #[serde(rename = "outflow_J")]
+    pub outflow: f64,
+    #[serde(rename = "outflow_mass_kg")]
+    pub outflow_mass: f64,
+    /// |absorbed + boundary - enthalpy_change - evaporated - outflow| / the largest of those
+    /// terms
     pub balance_rel_error: f64,
 }
 
@@ -135,6 +141,12 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
             w.evaporated_mass_kg,
             w.evaporated_depth_m * 1e3,
             w.transmitted_j
+        );
+    }
+    if s.energy.outflow_mass > 0.0 {
+        r += &format!(
+            "outflow: {:.3e} kg left the domain with the flow, carrying {:.3e} J\n",
+            s.energy.outflow_mass, s.energy.outflow
         );
     }
     r += &format!(

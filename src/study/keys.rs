@@ -125,10 +125,51 @@ pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
 /// The case text with every "KEY=VALUE" of `sets` (as `--set` gives them) applied in order.
 pub fn apply_sets(mut text: String, sets: &[String]) -> Result<String> {
     for kv in sets {
-        let (k, v) = parse_set(kv)?;
-        text = set(&text, &k, v)?;
+        text = match word_set(kv) {
+            Some((k, w)) => set_word(&text, k, w)?,
+            None => {
+                let (k, v) = parse_set(kv)?;
+                set(&text, &k, v)?
+            }
+        };
     }
     Ok(text)
+}
+
+/// "KEY=WORD" with a word for a value (`flow.model=metal`, `physics.vapour=gas`): lowercase
+/// letters and underscores, never a number.
+fn word_set(kv: &str) -> Option<(&str, &str)> {
+    let (k, v) = kv.split_once('=')?;
+    let v = v.trim();
+    let word = !v.is_empty() && v.chars().all(|c| c.is_ascii_lowercase() || c == '_');
+    word.then_some((k.trim(), v))
+}
+
+/// The case text with the word key `TABLE.KEY` set to the string `word` (created if the table
+/// is missing); the solver's own checks judge the word.
+pub fn set_word(text: &str, path: &str, word: &str) -> Result<String> {
+    use toml_edit::{DocumentMut, Item, Table};
+    let mut doc: DocumentMut = text
+        .parse()
+        .map_err(|e: toml_edit::TomlError| Error::invalid("case", e.to_string()))?;
+    let Some((table, key)) = path
+        .split_once('.')
+        .filter(|(t, k)| !t.is_empty() && !k.is_empty() && !k.contains('.') && !path.contains('['))
+    else {
+        return Err(Error::invalid(
+            path,
+            "a word value needs a key TABLE.KEY (for example flow.model=metal)",
+        ));
+    };
+    let root = doc.as_table_mut();
+    if root.get(table).is_none() {
+        root.insert(table, Item::Table(Table::new()));
+    }
+    let t = root[table]
+        .as_table_like_mut()
+        .ok_or_else(|| Error::invalid(path, format!("{table:?} is not a table")))?;
+    t.insert(key, toml_edit::value(word));
+    Ok(doc.to_string())
 }
 
 /// Parses "KEY=VALUE" (`--set`) into the key and its number.

@@ -90,7 +90,9 @@ fn a_solve_that_cannot_converge_stops_the_run() {
 }
 
 #[test]
-fn an_escaping_particle_stops_a_flow_run_naming_it() {
+/// A particle thrown out of the domain is an outflow, not an error: removed where it crossed,
+/// its mass booked, the run goes on to its end.
+fn an_escaping_particle_is_booked_as_outflow_and_the_run_goes_on() {
     let text = ebweld::validation::tank::case_text(
         "tank with an escaping particle",
         0.01,
@@ -117,10 +119,15 @@ fn an_escaping_particle_stops_a_flow_run_naming_it() {
     );
     let err = stderr(&o);
     println!("exit {:?}: {}", o.status.code(), err.trim());
-    assert_eq!(o.status.code(), Some(3), "{err}");
-    assert!(err.contains("particle 5 (body 0"), "{err}");
-    assert!(err.contains("left the domain"), "{err}");
-    assert_incomplete_summary(&out, "left the domain");
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    let text = std::fs::read_to_string(out.join("summary.json")).expect("summary.json");
+    let s: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(s["complete"], true, "{text}");
+    // One water particle of the tank's lattice: 1000 kg/m^3 x (0.01 m)^3, a little more at its
+    // hydrostatic start density (under 1% at this depth and sound speed).
+    let mass = s["energy"]["outflow_mass_kg"].as_f64().unwrap();
+    println!("outflow {mass:e} kg (one particle: 1e-3 kg)");
+    assert!((1e-3..1.01e-3).contains(&mass), "outflow mass {mass}");
 }
 
 #[test]

@@ -39,3 +39,106 @@ fn poiseuille_profile_of_the_laminar_term() {
     );
     assert!(worst <= 0.02, "largest error {worst:.4} of u_max");
 }
+
+/// Mean pressure of the drop's particles within half its radius of its centre of mass, and the
+/// drop's radius from its volume (N dx^3 = 4/3 pi R^3).
+fn drop_interior(snap: &ebweld::state::Snapshot, dx: f64) -> (f64, f64, [f64; 3]) {
+    let n = snap.len() as f64;
+    let c: [f64; 3] = [0, 1, 2].map(|a| snap.pos.iter().map(|p| p[a]).sum::<f64>() / n);
+    let r = (3.0 * n * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
+    let inner: Vec<f64> = (0..snap.len())
+        .filter(|&i| {
+            (0..3).map(|a| (snap.pos[i][a] - c[a]).powi(2)).sum::<f64>() < (0.5 * r).powi(2)
+        })
+        .map(|i| snap.pressure[i])
+        .collect();
+    (inner.iter().sum::<f64>() / inner.len() as f64, r, c)
+}
+
+#[test]
+fn laplace_pressure_of_a_drop_at_rest() {
+    let gpu = common::gpu();
+    let (r, sigma, mu) = (5e-3, 1.0, 0.5);
+    // 12 spacings across the radius (at 8 the error is +7.6%: the face's curvature is taken
+    // from the outer two layers, 1.3 spacings thick).
+    let dx = r / 12.0;
+    // Four damping times of the l = 2 mode, rho R^2 / (5 mu): the drop's start from a lattice
+    // has rung down.
+    let end = 4.0 * 1000.0 * r * r / (5.0 * mu);
+    let text = melt::drop_case([r; 3], dx, mu, sigma, end);
+    let mut sim = Simulation::new(&gpu, case::from_str(&text, "drop.toml").unwrap()).unwrap();
+    sim.advance_to(&gpu, end, None, &mut |_| {}).unwrap();
+    let snap = sim.snapshot(&gpu);
+    let (p, r_eq, _) = drop_interior(&snap, dx);
+    let exact = 2.0 * sigma / r_eq;
+    let e = (p - exact) / exact;
+    println!(
+        "drop at rest, R = {r_eq:.4e} m ({} particles, {} flow steps): inside {p:.2} Pa, Laplace 2 sigma / R = {exact:.2} Pa, error {:+.2}%",
+        snap.len(),
+        sim.flow_steps,
+        100.0 * e
+    );
+    assert!(e.abs() <= 0.05, "Laplace pressure error {e:.4}");
+}
+
+/// Known failure (issue 12): the deformation does not ring as one clean l = 2 mode. At
+/// mu = 5e-3 Pa s the first half period is Rayleigh's (0.0124 s) but the amplitude grows (the
+/// continuum surface force is not a conservative form and can feed the mode energy) and
+/// the later half periods stretch to 0.0175 s, +28.6% over 2.6 periods; at 2e-2 Pa s the
+/// signal is irregular after 1.5 periods. Run with --ignored to see it.
+#[test]
+#[ignore]
+fn oscillating_drop_keeps_rayleighs_period() {
+    let gpu = common::gpu();
+    let (r, sigma, mu) = (5e-3, 1.0, 5e-3);
+    let dx = r / 8.0;
+    // A prolate drop of the sphere's volume, 10% longer along x: mostly Rayleigh's l = 2 mode.
+    let e: f64 = 0.1;
+    let semi = [r * (1.0 + e), r / (1.0 + e).sqrt(), r / (1.0 + e).sqrt()];
+    let rho = 1000.0;
+    let period = melt::rayleigh_period(r, sigma, rho);
+    let end = 2.6 * period;
+    let text = melt::drop_case(semi, dx, mu, sigma, end);
+    let mut sim = Simulation::new(&gpu, case::from_str(&text, "drop.toml").unwrap()).unwrap();
+    // The deformation: the second moment along x against the mean of y and z.
+    let mut track = Vec::new();
+    let samples = 104;
+    for k in 1..=samples {
+        let t = end * k as f64 / samples as f64;
+        sim.advance_to(&gpu, t, None, &mut |_| {}).unwrap();
+        let snap = sim.snapshot(&gpu);
+        let n = snap.len() as f64;
+        let c: [f64; 3] = [0, 1, 2].map(|a| snap.pos.iter().map(|p| p[a]).sum::<f64>() / n);
+        let m: [f64; 3] =
+            [0, 1, 2].map(|a| snap.pos.iter().map(|p| (p[a] - c[a]).powi(2)).sum::<f64>() / n);
+        track.push((t, m[0] - 0.5 * (m[1] + m[2])));
+    }
+    let snap = sim.snapshot(&gpu);
+    let r_eq = (3.0 * snap.len() as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
+    let exact = melt::rayleigh_period(r_eq, sigma, rho);
+    // Half periods between crossings of the mean deformation.
+    let mean = track.iter().map(|s| s.1).sum::<f64>() / track.len() as f64;
+    let mut crossings = Vec::new();
+    for w in track.windows(2) {
+        let (a, b) = ((w[0].1 - mean), (w[1].1 - mean));
+        if a * b < 0.0 {
+            crossings.push(w[0].0 + (w[1].0 - w[0].0) * a / (a - b));
+        }
+    }
+    assert!(
+        crossings.len() >= 4,
+        "only {} crossings: {track:?}",
+        crossings.len()
+    );
+    let measured =
+        2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let err = (measured - exact) / exact;
+    println!(
+        "oscillating drop, R = {r_eq:.4e} m ({} particles, {} flow steps): period {measured:.5} s, Rayleigh {exact:.5} s, error {:+.2}% ({} crossings)",
+        snap.len(),
+        sim.flow_steps,
+        100.0 * err,
+        crossings.len()
+    );
+    assert!(err.abs() <= 0.05, "period error {err:.4}");
+}
