@@ -35,6 +35,12 @@ struct FlowParams {
     // the viscous and capillary step limit (s), 0: none (model "metal": 0.125 h^2 / nu and
     // 0.25 sqrt(rho h^3 / (2 pi sigma)))
     dt_limit: f32,
+    // the vapour's squared sound speed at boiling (m^2/s^2): its gas constant is capped at
+    // vapour_c2 / (gamma T_b)
+    vapour_c2: f32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 // flow_flags[0]: a rebuild is pending (set during a step by the corrector); [1]: halted (no
@@ -77,7 +83,7 @@ fn reference_density(m: Material, t: f32, f: f32) -> f32 {
 // Pressure (x, Pa) and sound speed (y, m/s) of a particle. Liquid: Tait in density against the
 // particle's current reference density (see flow_eos.wgsl),
 //   p = B ((rho / rho_ref)^gamma - 1) + p0,  B = rho* c0^2 / gamma.
-// Vapour (vapour = "gas"): ideal gas p = rho R_s T. Solid: p0 (decision 7).
+// Vapour (vapour = "gas"): ideal gas p = rho R_s T, R_s capped (see below). Solid: p0.
 fn equation_of_state(m: Material, rho: f32, t: f32, rho_ref: f32, mobile: bool) -> vec2<f32> {
     let p0 = flow.ambient_pressure;
     let c0 = flow.sound_speed;
@@ -85,7 +91,10 @@ fn equation_of_state(m: Material, rho: f32, t: f32, rho_ref: f32, mobile: bool) 
         return vec2<f32>(p0, c0);
     }
     if (flow.vapour_gas == 1u && t > m.melt.y) {
-        let rs = m.extra.y;
+        // A softened ideal gas: at liquid-like densities the real vapour's pressure (GPa) and
+        // sound speed (~900 m/s for iron) would shrink the step 100-fold; its gas constant is
+        // capped so that its sound speed at boiling is flow.vapour_c2's.
+        let rs = min(m.extra.y, flow.vapour_c2 / (flow.gas_gamma * m.melt.y));
         return vec2<f32>(rho * rs * t, sqrt(flow.gas_gamma * rs * t));
     }
     let gamma = flow.tait_gamma;

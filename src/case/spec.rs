@@ -342,6 +342,10 @@ pub struct Flow {
     /// artificial sound speed (m/s); overrides `expected_velocity`
     #[serde(default)]
     pub sound_speed: Option<f64>,
+    /// the vapour's sound speed at boiling (m/s) with `physics.vapour = "gas"`: its gas
+    /// constant is capped at vapour_sound_speed^2 / (gamma T_b); default the liquid's `sound_speed`
+    #[serde(default)]
+    pub vapour_sound_speed: Option<f64>,
     /// neighbour-list skin as a fraction of h
     #[serde(default = "default_skin")]
     pub skin: f64,
@@ -403,6 +407,7 @@ impl Default for Flow {
             density: default_density(),
             expected_velocity: None,
             sound_speed: None,
+            vapour_sound_speed: None,
             skin: default_skin(),
             heat_every: None,
             alpha: None,

@@ -138,6 +138,9 @@ fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     if let Some(v) = f.sound_speed {
         c.positive("flow.sound_speed", v);
     }
+    if let Some(v) = f.vapour_sound_speed {
+        c.positive("flow.vapour_sound_speed", v);
+    }
     c.non_negative("flow.skin", f.skin);
     if f.heat_every == Some(0) {
         c.fail("flow.heat_every", "must be >= 1, got 0");

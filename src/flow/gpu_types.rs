@@ -25,6 +25,10 @@ pub struct FlowParams {
     pub mobile: u32,
     pub walls: u32,
     pub dt_limit: f32,
+    pub vapour_c2: f32,
+    pub _pad0: u32,
+    pub _pad1: u32,
+    pub _pad2: u32,
 }
 
 pub use crate::estimate::TAIT_GAMMA;
@@ -79,7 +83,20 @@ pub fn flow_params(case: &Case) -> FlowParams {
         mobile: 0,
         walls: 0,
         dt_limit: melt_dt_limit(case).map_or(0.0, |l| l.0 as f32),
+        vapour_c2: vapour_sound_speed(case).powi(2) as f32,
+        _pad0: 0,
+        _pad1: 0,
+        _pad2: 0,
     }
+}
+
+/// The vapour's sound speed at boiling (m/s) with `vapour = "gas"`: `flow.vapour_sound_speed`,
+/// else the liquid's artificial sound speed c0, so that vapour does not shorten the step.
+pub fn vapour_sound_speed(case: &Case) -> f64 {
+    case.spec
+        .flow
+        .vapour_sound_speed
+        .unwrap_or_else(|| estimate::sound_speed(case))
 }
 
 /// The step limit of model "metal" (s) and what sets it: viscous diffusion over a smoothing
@@ -143,7 +160,11 @@ mod tests {
                 relax_time,
                 mobile,
                 walls,
-                dt_limit
+                dt_limit,
+                vapour_c2,
+                _pad0,
+                _pad1,
+                _pad2
             ]
         );
     }

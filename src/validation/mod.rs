@@ -8,3 +8,4 @@ pub mod materials;
 pub mod melt;
 pub mod special;
 pub mod tank;
+pub mod vapour;

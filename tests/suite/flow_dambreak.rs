@@ -9,13 +9,13 @@ use std::io::Write;
 
 const DATA: &str = include_str!("../data/dambreak_front.csv");
 
-fn surge_front(density: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
+fn surge_front(flow: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
     let gpu = common::gpu();
     let a: f64 = 0.1;
     let data = dambreak::experiment(DATA);
     let scale = (2.0 * 9.81 / a).sqrt();
     let end = data.last().unwrap().0 / scale;
-    let text = dambreak::case_text(a, 20, end, &format!("density = \"{density}\""));
+    let text = dambreak::case_text(a, 20, end, flow);
     let mut sim = Simulation::new(&gpu, case::from_str(&text, "dambreak.toml").unwrap()).unwrap();
     let mut track = Vec::new();
     let mut sq = 0.0;
@@ -31,7 +31,7 @@ fn surge_front(density: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
 
 #[test]
 fn surge_front_follows_martin_and_moyce() {
-    let (rms, track, steps) = surge_front("continuity");
+    let (rms, track, steps) = surge_front("density = \"continuity\"");
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("dambreak_front.csv");
     let mut f = std::fs::File::create(&path).unwrap();
     writeln!(f, "T,Z_sph,Z_experiment").unwrap();
@@ -46,10 +46,22 @@ fn surge_front_follows_martin_and_moyce() {
     assert!(rms <= 0.10, "front RMS error {rms:.3}");
 }
 
+/// Water as a physical liquid (`[flow] model = "metal"`: 1e-3 Pa s, 0.072 N/m, alpha 0.05):
+/// the same bound as the seed's model.
+#[test]
+fn surge_front_of_water_under_the_metal_model() {
+    let (rms, track, steps) = surge_front("model = \"metal\"");
+    for (t, z, e) in &track {
+        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
+    }
+    println!("model metal: RMS relative error of the front {rms:.3} over {steps} steps");
+    assert!(rms <= 0.10, "front RMS error {rms:.3}");
+}
+
 #[test]
 #[ignore]
 fn surge_front_with_summation_density() {
-    let (rms, track, steps) = surge_front("summation");
+    let (rms, track, steps) = surge_front("density = \"summation\"");
     for (t, z, e) in &track {
         println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
     }

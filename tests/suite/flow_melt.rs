@@ -142,3 +142,43 @@ fn oscillating_drop_keeps_rayleighs_period() {
     );
     assert!(err.abs() <= 0.05, "period error {err:.4}");
 }
+
+/// Runs a case to its end and returns the snapshot: any fault (a value not finite) fails.
+fn run_to_end(text: &str) -> (Simulation, ebweld::state::Snapshot, f64) {
+    let gpu = common::gpu();
+    let case = case::from_str(text, "hard.toml").unwrap();
+    let end = case.spec.numerics.end_time;
+    let mut sim = Simulation::new(&gpu, case).unwrap();
+    sim.advance_to(&gpu, end, None, &mut |_| {}).unwrap();
+    let snap = sim.snapshot(&gpu);
+    let outflow = sim.audit(&gpu).energy.outflow_mass_kg;
+    (sim, snap, outflow)
+}
+
+#[test]
+fn a_drop_five_particles_across_stays_whole() {
+    let (r, sigma, mu) = (2.5e-3, 1.0, 5e-3);
+    let dx = r / 2.5;
+    // Ten Rayleigh periods of the l = 2 mode.
+    let end = 10.0 * melt::rayleigh_period(r, sigma, 1000.0);
+    let (sim, snap, outflow) = run_to_end(&melt::drop_case([r; 3], dx, mu, sigma, end));
+    let finite = snap
+        .pos
+        .iter()
+        .flatten()
+        .chain(snap.velocity.iter().flatten())
+        .all(|v| v.is_finite());
+    let removed = (0..snap.len()).filter(|&i| snap.removed(i)).count();
+    let speed = snap
+        .velocity
+        .iter()
+        .map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt())
+        .fold(0.0, f64::max);
+    println!(
+        "drop of {} particles (5 across), {} flow steps: finite {finite}, removed {removed}, outflow {outflow:e} kg, fastest {speed:.3e} m/s (capillary scale sqrt(sigma / (rho R)) = {:.3e})",
+        snap.len(),
+        sim.flow_steps,
+        (sigma / (1000.0 * r)).sqrt()
+    );
+    assert!(finite && removed == 0 && outflow == 0.0);
+}

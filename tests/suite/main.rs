@@ -12,6 +12,7 @@ mod flow_freezing;
 mod flow_melt;
 mod flow_multirate;
 mod flow_tank;
+mod flow_vapour;
 mod heat_1d;
 mod heat_beam;
 mod heat_stefan;
