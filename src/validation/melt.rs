@@ -46,29 +46,20 @@ material = "liquid"
 initial_temperature = 300.0
 rigid = true
 
-[physics]
-conduction = false
-flow = true
-gravity = true
-ambient_pressure = 0.0
-
-[numerics]
-dx = {dx}
-end_time = {end}
-
-[flow]
-model = "metal"
-alpha = 0.0
-sound_speed = {c0}
-
-[output]
-slices = false
-"#,
+{tail}"#,
         mw = -l - wall,
         pw = l + wall,
         ml = -l,
         liquid = test_liquid("liquid", viscosity, 0.0),
-        c0 = 10.0 * u_max,
+        tail = super::flow_only_tail(
+            dx,
+            end,
+            "gravity = true",
+            &format!(
+                "model = \"metal\"\nalpha = 0.0\nsound_speed = {}",
+                10.0 * u_max
+            ),
+        ),
     )
 }
 
@@ -103,23 +94,7 @@ material = "liquid"
 initial_temperature = 300.0
 shape = "ellipsoid"
 
-[physics]
-conduction = false
-flow = true
-gravity = false
-ambient_pressure = 0.0
-
-[numerics]
-dx = {dx}
-end_time = {end}
-
-[flow]
-model = "metal"
-sound_speed = {c0}
-
-[output]
-slices = false
-"#,
+{tail}"#,
         mx = -half[0],
         my = -half[1],
         mz = -half[2],
@@ -133,6 +108,12 @@ slices = false
         dy1 = semi[1],
         dz1 = semi[2],
         liquid = test_liquid("liquid", viscosity, sigma),
+        tail = super::flow_only_tail(
+            dx,
+            end,
+            "gravity = false",
+            &format!("model = \"metal\"\nsound_speed = {c0}"),
+        ),
     )
 }
 

@@ -44,29 +44,17 @@ max = [{half}, {y}, {z}]
 material = "gas"
 initial_temperature = {t}
 
-[physics]
-conduction = false
-flow = true
-gravity = false
-vapour = "gas"
-ambient_pressure = 0.0
-
-[numerics]
-dx = {dx}
-end_time = {end}
-
-[flow]
-sound_speed = {c}
-vapour_sound_speed = {cv}
-
-[output]
-slices = false
-"#,
+{tail}"#,
         d0 = -3.0 * half,
         d1 = 3.0 * half,
         m = -half,
-        // no cap: the gas is the ideal gas its molar mass makes
-        cv = 100.0 * c,
+        // No cap: the gas is the ideal gas its molar mass makes.
+        tail = super::flow_only_tail(
+            dx,
+            end,
+            "gravity = false\nvapour = \"gas\"",
+            &format!("sound_speed = {c}\nvapour_sound_speed = {}", 100.0 * c),
+        ),
     )
 }
 
