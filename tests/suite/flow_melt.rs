@@ -182,3 +182,50 @@ fn a_drop_five_particles_across_stays_whole() {
     );
     assert!(finite && removed == 0 && outflow == 0.0);
 }
+
+/// Known failure (issue 12): with sigma = 1 N/m, 15 particles leave by 0.02 s: the dip that
+/// forms over the slot as the melt drains into it is shot upward out of the domain (a jet at
+/// 1.5 m/s), and some drip off the supports' far end (which is fair); with sigma = 0 nothing
+/// leaves (fastest 0.10 m/s). The continuum surface force at a meniscus a spacing wide, curvature near
+/// its clamp of 2 / h, feeds the flow energy. Run with --ignored to see it.
+#[test]
+#[ignore]
+fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
+    let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);
+    let end = 0.02;
+    let (sim, snap, outflow) = run_to_end(&melt::slot_bridge_case(dx, mu, sigma, end));
+    let finite = snap
+        .pos
+        .iter()
+        .flatten()
+        .chain(snap.velocity.iter().flatten())
+        .all(|v| v.is_finite());
+    let lo = sim.case.domain_min;
+    let below = (0..snap.len())
+        .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < lo[2] + 2.0 * dx)
+        .count();
+    let in_slot = (0..snap.len())
+        .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < 0.0)
+        .count();
+    let speed = snap
+        .velocity
+        .iter()
+        .map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt())
+        .fold(0.0, f64::max);
+    let outflow_flag = ebweld::shared_constants::flags::OUTFLOW;
+    for i in (0..snap.len())
+        .filter(|&i| snap.info[i] & outflow_flag != 0)
+        .take(6)
+    {
+        let p = snap.pos[i].map(|v| v * 1e3);
+        println!(
+            "left the domain at ({:.3}, {:.3}, {:.3}) mm",
+            p[0], p[1], p[2]
+        );
+    }
+    println!(
+        "slot bridge, {} flow steps: finite {finite}, outflow {outflow:e} kg, liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
+        sim.flow_steps
+    );
+    assert!(finite && outflow == 0.0 && below == 0);
+}
