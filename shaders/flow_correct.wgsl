@@ -28,8 +28,9 @@
 @group(0) @binding(12) var<storage, read> pos_build: array<vec4<f32>>;
 @group(0) @binding(13) var<storage, read> id: array<u32>;
 
-fn fail(code: u32, i: u32) {
-    if (atomicCompareExchangeWeak(&flow_flags[FLAG_ERROR], 0u, code).exchanged) {
+// A value that is not a finite number (error code 1), and the particle.
+fn fail(i: u32) {
+    if (atomicCompareExchangeWeak(&flow_flags[FLAG_ERROR], 0u, 1u).exchanged) {
         atomicStore(&flow_flags[FLAG_PARTICLE], id[i] + 1u);
     }
 }
@@ -72,7 +73,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let ok = finite(p.x) && finite(p.y) && finite(p.z) && finite(u.x) && finite(u.y)
         && finite(u.z) && finite(rho) && rho > 0.0;
     if (!ok) {
-        fail(1u, i);
+        fail(i);
         return;
     }
     if (any(p < vec3<f32>(0.0)) || any(p > len)) {

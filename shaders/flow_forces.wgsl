@@ -71,11 +71,13 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         mu_i = materials[material_of(info[i])].fluid.x;
     }
     var ni = vec4<f32>(0.0);
+    var ui = vec3<f32>(0.0);
     var si = vec3<f32>(0.0);
     var curv_d = 0.0;
     var curv_t = 0.0;
     if (CAPILLARY) {
         ni = normal[i];
+        ui = ni.xyz / max(length(ni.xyz), 1e-30);
     }
     var a = vec3<f32>(0.0);
     var drho = 0.0;
@@ -132,7 +134,6 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             let wj = min(lj * h, 1.0);
             if (wj > 0.05) {
                 let vol = wj * pj.w / vj.w;
-                let ui = ni.xyz / max(length(ni.xyz), 1e-30);
                 curv_d = curv_d + vol * dot(nj.xyz / lj - ui, grad);
                 let rn = dot(r, ui);
                 curv_t = curv_t - vol * kernel_dw(len) / len * (len * len - rn * rn);

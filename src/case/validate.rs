@@ -171,33 +171,6 @@ fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     }
 }
 
-/// `[flow] model = "metal"` needs the viscosity and surface tension of every material that can
-/// flow (a body that is not rigid).
-fn check_melt_properties(c: &mut Checker, spec: &CaseFile, bodies: &[Body], mats: &[Material]) {
-    if !(spec.physics.flow && spec.flow.physical_melt()) {
-        return;
-    }
-    let mut seen = Vec::new();
-    for b in bodies.iter().filter(|b| !b.rigid) {
-        if seen.contains(&b.material) {
-            continue;
-        }
-        seen.push(b.material);
-        let m = &mats[b.material];
-        for (f, v) in [
-            ("liquid_viscosity", m.liquid_viscosity),
-            ("surface_tension", m.surface_tension),
-        ] {
-            if v.is_none() {
-                c.fail(
-                    format!("materials.{}.{f}", m.name),
-                    "missing: [flow] model = \"metal\" needs it for every material that can melt (or use model = \"seed\")",
-                );
-            }
-        }
-    }
-}
-
 /// The longest simulated time a case may ask (s).
 pub const MAX_END_TIME_S: f64 = 3600.0;
 
@@ -490,7 +463,7 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
     check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
-    check_melt_properties(&mut c, &spec, &bodies, &materials);
+    super::validate_material::check_melt_properties(&mut c, &spec, &bodies, &materials);
 
     if !c.errors.is_empty() {
         return Err(c.into_error(text, file));

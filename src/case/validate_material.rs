@@ -153,3 +153,35 @@ fn check(c: &mut Checker, key: &dyn Fn(&str) -> String, mat: &Material) -> bool 
     }
     ok
 }
+
+/// `[flow] model = "metal"` needs the viscosity and surface tension of every material that can
+/// flow (a body that is not rigid).
+pub(super) fn check_melt_properties(
+    c: &mut Checker,
+    spec: &spec::CaseFile,
+    bodies: &[super::Body],
+    mats: &[Material],
+) {
+    if !(spec.physics.flow && spec.flow.physical_melt()) {
+        return;
+    }
+    let mut seen = Vec::new();
+    for b in bodies.iter().filter(|b| !b.rigid) {
+        if seen.contains(&b.material) {
+            continue;
+        }
+        seen.push(b.material);
+        let m = &mats[b.material];
+        for (f, v) in [
+            ("liquid_viscosity", m.liquid_viscosity),
+            ("surface_tension", m.surface_tension),
+        ] {
+            if v.is_none() {
+                c.fail(
+                    format!("materials.{}.{f}", m.name),
+                    "missing: [flow] model = \"metal\" needs it for every material that can melt (or use model = \"seed\")",
+                );
+            }
+        }
+    }
+}

@@ -107,11 +107,10 @@ pub enum BatchEnd {
     Steps,
 }
 
-/// A numerical failure found on the GPU: the code (1: not a number, 2: left the domain) and
-/// the particle's index in the input order.
+/// A numerical failure found on the GPU (a value not a finite number): the particle's index
+/// in the input order.
 #[derive(Debug, Clone, Copy)]
 pub struct FlowFault {
-    pub code: u32,
     pub particle: u32,
 }
 
@@ -146,7 +145,8 @@ pub struct FlowSolver {
     staging: Staging,
     /// steps per submission, adapted to the last step size
     batch: u32,
-    /// particles that left the domain in the last batch (removed, booked as outflow)
+    /// particles that left the domain in the last batch (removed, booked as outflow, dropped
+    /// from the index lists by `run`)
     pub outflows: u32,
 }
 
@@ -460,7 +460,6 @@ impl FlowSolver {
         self.outflows = flags[FLAG_OUTFLOWS];
         if flags[FLAG_ERROR] != 0 {
             return Err(FlowFault {
-                code: flags[FLAG_ERROR],
                 particle: flags[FLAG_PARTICLE].saturating_sub(1),
             });
         }
@@ -476,6 +475,10 @@ impl FlowSolver {
         } else {
             BatchEnd::Steps
         };
+        // Particles that left the domain leave the index lists (a rebuild remakes them anyway).
+        if self.outflows > 0 && end != BatchEnd::Rebuild {
+            self.phases_changed(gpu, st, nb, heat);
+        }
         Ok((end, sim))
     }
 }

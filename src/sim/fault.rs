@@ -32,7 +32,6 @@ pub struct Warnings {
 /// What went wrong, for the message.
 pub enum Kind {
     NotFinite,
-    LeftDomain,
     SolveStalled {
         iterations: u32,
         residual: f32,
@@ -51,7 +50,6 @@ impl Kind {
     fn what(&self) -> String {
         match self {
             Kind::NotFinite => "a value (position, velocity, density, enthalpy or temperature) is not a finite number".into(),
-            Kind::LeftDomain => "it left the domain".into(),
             Kind::SolveStalled { iterations, residual } => format!(
                 "the heat solve stopped at numerics.max_iterations = {iterations} with relative \
                  residual {residual:.3e} above numerics.tolerance; its largest residual is here"

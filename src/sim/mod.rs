@@ -1,5 +1,6 @@
 //! A simulation: the case's particles on the GPU, the solvers it needs, and its time loop.
 
+mod audit;
 pub mod checkpoint;
 pub mod fault;
 pub mod interrupt;
@@ -18,6 +19,7 @@ use crate::neighbours::{Grid, Neighbours};
 use crate::state::lattice as particles;
 pub use crate::state::Snapshot;
 use crate::state::{ParticleState, SimState};
+pub use audit::{Audit, Energy};
 pub use probes::Probes;
 use std::rc::Rc;
 
@@ -30,34 +32,6 @@ enum Geometry {
     MeltMoved,
     /// the sort or the particle set changed: everywhere
     Stale,
-}
-
-/// Energy bookkeeping at one moment (J, kg).
-#[derive(Debug, Clone, Copy, Default, serde::Serialize)]
-pub struct Energy {
-    pub absorbed_j: f64,
-    pub transmitted_j: f64,
-    pub enthalpy_change_j: f64,
-    pub boundary_j: f64,
-    pub evaporated_j: f64,
-    pub evaporated_mass_kg: f64,
-    /// what left the domain with the flow: the enthalpy it carried over its start (J), its mass
-    pub outflow_j: f64,
-    pub outflow_mass_kg: f64,
-    /// |absorbed + boundary - enthalpy change - evaporated - outflow| / the largest of them
-    pub balance_rel_error: f64,
-}
-
-/// Whole-set reductions at an output.
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Audit {
-    pub energy: Energy,
-    pub liquid_particles: u64,
-    pub fused_particles: u64,
-    /// highest peak temperature any particle has reached (K)
-    pub peak_temperature: f64,
-    /// highest temperature now (K)
-    pub max_temperature_now: f64,
 }
 
 pub struct Simulation {
@@ -301,10 +275,8 @@ impl Simulation {
                     flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
                     self.heat_geometry = Geometry::Stale;
                 } else if self.flow.as_ref().unwrap().outflows > 0 {
-                    // Particles left the domain: they leave the index lists and the heat
-                    // geometry (a hole, as evaporation leaves).
-                    let flow = self.flow.as_mut().unwrap();
-                    flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
+                    // Particles left the domain (the flow solver's lists dropped them): a hole
+                    // in the heat geometry, as evaporation leaves.
                     self.heat_geometry = Geometry::Stale;
                 } else if self.heat_geometry == Geometry::Current {
                     self.heat_geometry = Geometry::MeltMoved;
@@ -353,21 +325,15 @@ impl Simulation {
                 self.rebuilds += 1;
                 let flow = self.flow.as_mut().unwrap();
                 flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
-            } else if self.flow.as_ref().unwrap().outflows > 0 {
-                let flow = self.flow.as_mut().unwrap();
-                flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
             }
         }
         Ok(())
     }
 
-    /// The error for a fault the flow's audit found.
+    /// The error for a fault the flow's audit found (a value not a finite number; a particle
+    /// that leaves the domain is an outflow, not a fault).
     fn fault(&self, gpu: &Gpu, f: FlowFault) -> Error {
-        let kind = match f.code {
-            1 => fault::Kind::NotFinite,
-            _ => fault::Kind::LeftDomain,
-        };
-        self.fault_error(gpu, kind, Some(f.particle as usize))
+        self.fault_error(gpu, fault::Kind::NotFinite, Some(f.particle as usize))
     }
 
     fn sample_probes(&mut self, gpu: &Gpu) {
@@ -385,83 +351,6 @@ impl Simulation {
 
     pub fn read_sim(&self, gpu: &Gpu) -> SimState {
         self.heat.read_sim(gpu)
-    }
-
-    /// Energy balance and whole-set counts, reduced on the GPU, summed in f64 here.
-    pub fn audit(&self, gpu: &Gpu) -> Audit {
-        let mut rec = Recorder::new(gpu, None);
-        rec.dispatch_reduce(&self.audit, &self.audit_b, self.state.n);
-        rec.submit();
-        let parts: Vec<[f32; 4]> = buffer::read_all(gpu, &self.heat.partials);
-        let count = crate::gpu::dispatch::reduce_groups(self.state.n) as usize;
-        let mut a = Audit::default();
-        let mut stored = 0.0f64;
-        let mut now = f64::NEG_INFINITY;
-        for p in &parts[..count] {
-            stored += p[0] as f64;
-            a.liquid_particles += p[1] as u64;
-            a.fused_particles += p[2] as u64;
-            now = now.max(p[3] as f64);
-        }
-        let s = self.read_sim(gpu);
-        let e = &mut a.energy;
-        e.absorbed_j = SimState::value(s.absorbed);
-        e.transmitted_j = SimState::value(s.transmitted);
-        e.boundary_j = SimState::value(s.boundary);
-        e.evaporated_j = SimState::value(s.evaporated);
-        e.evaporated_mass_kg = SimState::value(s.evaporated_mass);
-        (e.outflow_j, e.outflow_mass_kg) = self.outflow(gpu);
-        e.enthalpy_change_j = stored;
-        let scale = e
-            .absorbed_j
-            .abs()
-            .max(e.boundary_j.abs())
-            .max(stored.abs())
-            .max(1e-300);
-        e.balance_rel_error =
-            (e.absorbed_j + e.boundary_j - stored - e.evaporated_j - e.outflow_j).abs() / scale;
-        a.max_temperature_now = now;
-        a.peak_temperature = (s.peak_temperature as f64).max(now);
-        a
-    }
-
-    /// What left the domain with the flow (flag OUTFLOW): its enthalpy over its start (J) and
-    /// its mass (kg), summed on the CPU (removed particles keep their state where they left).
-    fn outflow(&self, gpu: &Gpu) -> (f64, f64) {
-        if self.flow.is_none() {
-            return (0.0, 0.0);
-        }
-        let n = self.state.n as u64;
-        let info: Vec<u32> = buffer::read(gpu, &self.state.info, 0, n);
-        let out: Vec<usize> = (0..info.len())
-            .filter(|&i| info[i] & crate::shared_constants::flags::OUTFLOW != 0)
-            .collect();
-        if out.is_empty() {
-            return (0.0, 0.0);
-        }
-        let pos: Vec<[f32; 4]> = buffer::read(gpu, &self.state.pos, 0, n);
-        let h: Vec<[f32; 2]> = buffer::read(gpu, &self.state.enthalpy, 0, n);
-        let h0: Vec<f32> = buffer::read(gpu, &self.state.enthalpy0, 0, n);
-        out.iter().fold((0.0, 0.0), |(e, m), &i| {
-            let mass = pos[i][3] as f64;
-            (e + mass * (h[i][0] as f64 - h0[i] as f64), m + mass)
-        })
-    }
-
-    /// Energy each body has given to the rest through its fixed temperature so far (J); zero
-    /// for bodies without one.
-    pub fn boundary_by_body(&self, gpu: &Gpu) -> Vec<f64> {
-        let n = self.state.n as u64;
-        let ex: Vec<[f32; 2]> = buffer::read(gpu, &self.state.exchange, 0, n);
-        let info: Vec<u32> = buffer::read(gpu, &self.state.info, 0, n);
-        let mut out = vec![0.0; self.case.bodies.len()];
-        for (e, inf) in ex.iter().zip(&info) {
-            if inf & particles::flags::FIXED != 0 {
-                let b = (inf >> particles::flags::BODY_SHIFT & 0xff) as usize;
-                out[b] += e[0] as f64 - e[1] as f64;
-            }
-        }
-        out
     }
 
     /// Samples temperature, occupancy, liquid and fused fractions on a plane (w x h pixels).

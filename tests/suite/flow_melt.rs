@@ -40,19 +40,29 @@ fn poiseuille_profile_of_the_laminar_term() {
     assert!(worst <= 0.02, "largest error {worst:.4} of u_max");
 }
 
-/// Mean pressure of the drop's particles within half its radius of its centre of mass, and the
-/// drop's radius from its volume (N dx^3 = 4/3 pi R^3).
-fn drop_interior(snap: &ebweld::state::Snapshot, dx: f64) -> (f64, f64, [f64; 3]) {
+/// The particles' centre of mass (equal masses) (m).
+fn centre(snap: &ebweld::state::Snapshot) -> [f64; 3] {
     let n = snap.len() as f64;
-    let c: [f64; 3] = [0, 1, 2].map(|a| snap.pos.iter().map(|p| p[a]).sum::<f64>() / n);
-    let r = (3.0 * n * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
+    [0, 1, 2].map(|a| snap.pos.iter().map(|p| p[a]).sum::<f64>() / n)
+}
+
+/// A drop's radius from its volume: N dx^3 = 4/3 pi R^3 (m).
+fn volume_radius(particles: usize, dx: f64) -> f64 {
+    (3.0 * particles as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt()
+}
+
+/// Mean pressure of the drop's particles within half its radius of its centre of mass, and the
+/// drop's radius from its volume.
+fn drop_interior(snap: &ebweld::state::Snapshot, dx: f64) -> (f64, f64) {
+    let c = centre(snap);
+    let r = volume_radius(snap.len(), dx);
     let inner: Vec<f64> = (0..snap.len())
         .filter(|&i| {
             (0..3).map(|a| (snap.pos[i][a] - c[a]).powi(2)).sum::<f64>() < (0.5 * r).powi(2)
         })
         .map(|i| snap.pressure[i])
         .collect();
-    (inner.iter().sum::<f64>() / inner.len() as f64, r, c)
+    (inner.iter().sum::<f64>() / inner.len() as f64, r)
 }
 
 #[test]
@@ -69,7 +79,7 @@ fn laplace_pressure_of_a_drop_at_rest() {
     let mut sim = Simulation::new(&gpu, case::from_str(&text, "drop.toml").unwrap()).unwrap();
     sim.advance_to(&gpu, end, None, &mut |_| {}).unwrap();
     let snap = sim.snapshot(&gpu);
-    let (p, r_eq, _) = drop_interior(&snap, dx);
+    let (p, r_eq) = drop_interior(&snap, dx);
     let exact = 2.0 * sigma / r_eq;
     let e = (p - exact) / exact;
     println!(
@@ -108,13 +118,13 @@ fn oscillating_drop_keeps_rayleighs_period() {
         sim.advance_to(&gpu, t, None, &mut |_| {}).unwrap();
         let snap = sim.snapshot(&gpu);
         let n = snap.len() as f64;
-        let c: [f64; 3] = [0, 1, 2].map(|a| snap.pos.iter().map(|p| p[a]).sum::<f64>() / n);
+        let c = centre(&snap);
         let m: [f64; 3] =
             [0, 1, 2].map(|a| snap.pos.iter().map(|p| (p[a] - c[a]).powi(2)).sum::<f64>() / n);
         track.push((t, m[0] - 0.5 * (m[1] + m[2])));
     }
     let snap = sim.snapshot(&gpu);
-    let r_eq = (3.0 * snap.len() as f64 * dx.powi(3) / (4.0 * std::f64::consts::PI)).cbrt();
+    let r_eq = volume_radius(snap.len(), dx);
     let exact = melt::rayleigh_period(r_eq, sigma, rho);
     // Half periods between crossings of the mean deformation.
     let mean = track.iter().map(|s| s.1).sum::<f64>() / track.len() as f64;
@@ -143,6 +153,22 @@ fn oscillating_drop_keeps_rayleighs_period() {
     assert!(err.abs() <= 0.05, "period error {err:.4}");
 }
 
+/// Whether every position and velocity is a finite number, and the fastest speed (m/s).
+fn finite_and_fastest(snap: &ebweld::state::Snapshot) -> (bool, f64) {
+    let finite = snap
+        .pos
+        .iter()
+        .flatten()
+        .chain(snap.velocity.iter().flatten())
+        .all(|v| v.is_finite());
+    let fastest = snap
+        .velocity
+        .iter()
+        .map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt())
+        .fold(0.0, f64::max);
+    (finite, fastest)
+}
+
 /// Runs a case to its end and returns the snapshot: any fault (a value not finite) fails.
 fn run_to_end(text: &str) -> (Simulation, ebweld::state::Snapshot, f64) {
     let gpu = common::gpu();
@@ -162,18 +188,8 @@ fn a_drop_five_particles_across_stays_whole() {
     // Ten Rayleigh periods of the l = 2 mode.
     let end = 10.0 * melt::rayleigh_period(r, sigma, 1000.0);
     let (sim, snap, outflow) = run_to_end(&melt::drop_case([r; 3], dx, mu, sigma, end));
-    let finite = snap
-        .pos
-        .iter()
-        .flatten()
-        .chain(snap.velocity.iter().flatten())
-        .all(|v| v.is_finite());
+    let (finite, speed) = finite_and_fastest(&snap);
     let removed = (0..snap.len()).filter(|&i| snap.removed(i)).count();
-    let speed = snap
-        .velocity
-        .iter()
-        .map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt())
-        .fold(0.0, f64::max);
     println!(
         "drop of {} particles (5 across), {} flow steps: finite {finite}, removed {removed}, outflow {outflow:e} kg, fastest {speed:.3e} m/s (capillary scale sqrt(sigma / (rho R)) = {:.3e})",
         snap.len(),
@@ -194,12 +210,7 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);
     let end = 0.02;
     let (sim, snap, outflow) = run_to_end(&melt::slot_bridge_case(dx, mu, sigma, end));
-    let finite = snap
-        .pos
-        .iter()
-        .flatten()
-        .chain(snap.velocity.iter().flatten())
-        .all(|v| v.is_finite());
+    let (finite, speed) = finite_and_fastest(&snap);
     let lo = sim.case.domain_min;
     let below = (0..snap.len())
         .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < lo[2] + 2.0 * dx)
@@ -207,11 +218,6 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let in_slot = (0..snap.len())
         .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < 0.0)
         .count();
-    let speed = snap
-        .velocity
-        .iter()
-        .map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt())
-        .fold(0.0, f64::max);
     let outflow_flag = ebweld::shared_constants::flags::OUTFLOW;
     for i in (0..snap.len())
         .filter(|&i| snap.info[i] & outflow_flag != 0)
