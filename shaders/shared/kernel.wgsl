@@ -13,6 +13,15 @@ fn kernel_w(r: f32) -> f32 {
     return 0.0;
 }
 
+// kernel_w at four distances at once.
+fn kernel_w4(r: vec4<f32>) -> vec4<f32> {
+    let q = r * params.sph.w;
+    let t = max(vec4<f32>(2.0) - q, vec4<f32>(0.0));
+    let outer = 0.25 * t * t * t;
+    let inner = 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    return params.sph.z * select(outer, inner, q < vec4<f32>(1.0));
+}
+
 // dW/dr (1/m^4); negative inside the support.
 fn kernel_dw(r: f32) -> f32 {
     let q = r * params.sph.w;

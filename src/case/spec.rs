@@ -32,7 +32,7 @@ pub struct CaseFile {
 }
 
 /// How the weld answers are measured.
-#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct WeldAnalysis {
     /// plate thickness for the 3/4 criterion (m); default: the body under the beam's start
@@ -41,6 +41,23 @@ pub struct WeldAnalysis {
     /// x of the cross-section for the fused area (m); default: the middle of the beam's path
     #[serde(default)]
     pub section_x: Option<f64>,
+    /// peak temperature (K) from which the macrosection shows the heat-affected zone
+    #[serde(default = "default_haz_temperature")]
+    pub haz_temperature: f64,
+}
+
+fn default_haz_temperature() -> f64 {
+    1000.0
+}
+
+impl Default for WeldAnalysis {
+    fn default() -> WeldAnalysis {
+        WeldAnalysis {
+            thickness: None,
+            section_x: None,
+            haz_temperature: default_haz_temperature(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Serialize, Deserialize)]

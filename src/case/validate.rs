@@ -150,6 +150,7 @@ fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
     if let Some(t) = spec.weld.thickness {
         c.positive("weld.thickness", t);
     }
+    c.positive("weld.haz_temperature", spec.weld.haz_temperature);
     if let Some(i) = spec.output.interval {
         c.positive("output.interval", i);
     }

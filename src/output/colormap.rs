@@ -14,12 +14,13 @@ const STOPS: [(f64, Rgb); 6] = [
 
 /// The colour of s in [0, 1] (clamped).
 pub fn color(s: f64) -> Rgb {
-    let s = if s.is_finite() {
-        s.clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    for w in STOPS.windows(2) {
+    interpolate(&STOPS, if s.is_finite() { s } else { 0.0 })
+}
+
+/// Linear interpolation between control points, s clamped to their range.
+fn interpolate(stops: &[(f64, Rgb)], s: f64) -> Rgb {
+    let s = s.clamp(stops[0].0, stops[stops.len() - 1].0);
+    for w in stops.windows(2) {
         let ((a, ca), (b, cb)) = (w[0], w[1]);
         if s <= b {
             let t = (s - a) / (b - a);
@@ -27,10 +28,24 @@ pub fn color(s: f64) -> Rgb {
                 .map(|k| (ca[k] as f64 + t * (cb[k] as f64 - ca[k] as f64)).round() as u8);
         }
     }
-    STOPS[STOPS.len() - 1].1
+    stops[stops.len() - 1].1
 }
 
 /// The hot end of the map.
 pub const HOT: Rgb = STOPS[STOPS.len() - 1].1;
 /// The cold end.
 pub const COLD: Rgb = STOPS[0].1;
+
+const DIVERGING: [(f64, Rgb); 5] = [
+    (0.0, [59, 76, 192]),
+    (0.25, [141, 176, 254]),
+    (0.5, [236, 236, 236]),
+    (0.75, [244, 154, 123]),
+    (1.0, [180, 4, 38]),
+];
+
+/// A diverging map for signed values: s in [-1, 1] (clamped) from blue (below) through pale grey
+/// (0) to red (above), close to matplotlib's "coolwarm".
+pub fn diverging(s: f64) -> Rgb {
+    interpolate(&DIVERGING, if s.is_finite() { 0.5 + 0.5 * s } else { 0.5 })
+}

@@ -2,6 +2,7 @@
 
 pub mod canvas;
 pub mod colormap;
+pub mod pictures;
 pub mod plot;
 pub mod slices;
 pub mod vtk;

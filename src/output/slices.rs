@@ -1,14 +1,10 @@
-//! PNG slices: temperature on the joint plane (side view, the seed's fig. 3), on the top surface
-//! (fig. 4) and on a cross-section through the beam, and a phase map; each with a colour bar in
-//! kelvin, axes in mm, the time and the beam position, and the melting isotherm. Field values
-//! are SPH interpolations onto the pixels, computed on the GPU (shaders/slice.wgsl).
+//! Field samples for the pictures, computed on the GPU: SPH interpolations of the particles onto
+//! the pixels of a plane (shaders/slice.wgsl: side view, cross-section), and the visible surface
+//! seen from above (shaders/slice_surface.wgsl: top view, height map). A pixel is material only
+//! where the particles' kernel sum sum_j V_j W reaches 1/2, so faces sit where the material's
+//! faces are, not a kernel's reach beyond them. The pictures themselves: output::pictures.
 
-use super::canvas::{Canvas, Rgb, BLACK, WHITE};
-use super::colormap;
-use super::plot::fmt_tick;
-use crate::error::Result;
 use crate::gpu::{buffer, Bindings, Gpu, Kernel, Recorder, Res};
-use std::path::Path;
 use std::rc::Rc;
 
 #[repr(C)]
@@ -18,6 +14,39 @@ pub struct SliceParams {
     pub axis_u: [f32; 4],
     pub axis_v: [f32; 4],
     pub size: [u32; 4],
+}
+
+/// One pixel's sample (shaders/shared/slice_sample.wgsl).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
+pub struct SlicePixel {
+    /// temperature now (K)
+    pub temperature: f32,
+    /// sum_j V_j W: about 1 inside material, below 1/2 outside
+    pub occupancy: f32,
+    pub liquid_fraction: f32,
+    /// (peak enthalpy - the fused threshold) / latent heat of fusion: >= 0 where the metal
+    /// has been molten (the fusion zone of the weld answers)
+    pub fusion_margin: f32,
+    /// the highest temperature reached (K)
+    pub peak_temperature: f32,
+    /// surface views: the surface's height (m), where the column holds material (`inside`);
+    /// the GPU writes it above the domain's floor, the sampler makes it absolute
+    pub height: f32,
+    pub pad0: f32,
+    pub pad1: f32,
+}
+
+/// A pixel is material where the kernel sum reaches this.
+pub const INSIDE: f32 = 0.5;
+
+impl SlicePixel {
+    pub fn inside(&self) -> bool {
+        self.occupancy >= INSIDE
+    }
+    pub fn fused(&self) -> bool {
+        self.inside() && self.fusion_margin >= 0.0
+    }
 }
 
 /// A rectangle in space: origin (m, absolute) and two edges; u runs left to right, v bottom to
@@ -46,54 +75,107 @@ impl Plane {
     }
 }
 
+/// What a sample grid shows: the fields on the plane, or the surface seen from above it (the
+/// plane then horizontal, at the height the columns start from).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum View {
+    Plane,
+    SurfaceFromAbove,
+}
+
 /// Samples fields on planes; bound to the particle arrays of one simulation.
 pub struct Sampler {
-    kernel: Rc<Kernel>,
+    fields_kernel: Rc<Kernel>,
+    plane: Rc<Kernel>,
+    surface: Rc<Kernel>,
     params: wgpu::Buffer,
     pixels: wgpu::Buffer,
     capacity: u64,
-    bindings: Option<Bindings>,
+    /// per particle: the fields the pixels average (shaders/slice_fields.wgsl)
+    fields: wgpu::Buffer,
+    particles: u64,
+    bindings: Option<[Bindings; 3]>,
     domain_min: [f64; 3],
 }
-
-/// Pixels per picture: its width, and three quarters of it in height.
-pub fn picture_size(width: u32) -> (u32, u32) {
-    (width, width * 3 / 4)
-}
-
-const MARGIN_LEFT: i64 = 72;
-const MARGIN_RIGHT: i64 = 118;
-const MARGIN_TOP: i64 = 34;
-const MARGIN_BOTTOM: i64 = 44;
-const EMPTY: Rgb = [232, 232, 232];
-const ISOTHERM: Rgb = [0, 230, 230];
 
 impl Sampler {
     pub fn new(gpu: &Gpu, domain_min: [f64; 3]) -> Sampler {
         Sampler {
-            kernel: gpu.kernel("slice", &[]),
+            fields_kernel: gpu.kernel("slice_fields", &[]),
+            plane: gpu.kernel("slice", &[]),
+            surface: gpu.kernel("slice_surface", &[]),
             params: buffer::uniform(gpu, "slice params", &SliceParams::default()),
-            pixels: buffer::storage_zeroed(gpu, "slice pixels", 16),
+            pixels: buffer::storage_zeroed(gpu, "slice pixels", 32),
             capacity: 0,
+            fields: buffer::storage_zeroed(gpu, "slice fields", 16),
+            particles: 0,
             bindings: None,
             domain_min,
         }
     }
 
-    /// Samples the plane on a w x h grid: per pixel (T, occupancy, liquid fraction, fused),
-    /// row 0 at v = 0.
+    /// Samples `plane` on a w x h grid, row 0 at v = 0, from the `particles` in the pool.
+    /// The surface view marches every column down through the cells, so it is sampled no finer
+    /// than an eighth of the spacing `dx` and each sample repeated over the pixels it covers.
+    #[allow(clippy::too_many_arguments)]
     pub fn sample(
         &mut self,
         gpu: &Gpu,
         pool: &[(&str, Res)],
+        particles: u64,
         plane: &Plane,
+        view: View,
+        (w, h): (u32, u32),
+        dx: f64,
+    ) -> Vec<SlicePixel> {
+        let pixel = plane.width() / w as f64;
+        let factor = match view {
+            View::Plane => 1,
+            View::SurfaceFromAbove => ((dx / 8.0 / pixel).floor() as u32).max(1),
+        };
+        if factor == 1 {
+            return self.sample_grid(gpu, pool, particles, plane, view, w, h);
+        }
+        let (wc, hc) = (w.div_ceil(factor), h.div_ceil(factor));
+        // The coarse grid covers whole coarse pixels: its plane is stretched to match.
+        let mut coarse = plane.clone();
+        let (su, sv) = (
+            (wc * factor) as f64 / w as f64,
+            (hc * factor) as f64 / h as f64,
+        );
+        coarse.u = plane.u.map(|a| a * su);
+        coarse.v = plane.v.map(|a| a * sv);
+        let px = self.sample_grid(gpu, pool, particles, &coarse, view, wc, hc);
+        let mut out = Vec::with_capacity((w * h) as usize);
+        for j in 0..h {
+            for i in 0..w {
+                out.push(px[((j / factor) * wc + i / factor) as usize]);
+            }
+        }
+        out
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn sample_grid(
+        &mut self,
+        gpu: &Gpu,
+        pool: &[(&str, Res)],
+        particles: u64,
+        plane: &Plane,
+        view: View,
         w: u32,
         h: u32,
-    ) -> Vec<[f32; 4]> {
+    ) -> Vec<SlicePixel> {
         let count = (w * h) as u64;
+        let bytes = std::mem::size_of::<SlicePixel>() as u64;
         if count > self.capacity {
-            self.pixels = buffer::storage_zeroed(gpu, "slice pixels", count * 16);
+            self.pixels = buffer::storage_zeroed(gpu, "slice pixels", count * bytes);
             self.capacity = count;
+            self.bindings = None;
+        }
+        if particles > self.particles {
+            self.fields = buffer::storage_zeroed(gpu, "slice fields", particles.max(1) * 16);
+            self.particles = particles;
             self.bindings = None;
         }
         let o = self.domain_min;
@@ -117,268 +199,34 @@ impl Sampler {
             let mut res = pool.to_vec();
             res.push(("slice", (&self.params).into()));
             res.push(("pixels", (&self.pixels).into()));
-            self.bindings = Some(self.kernel.bind(gpu, &res));
+            res.push(("slice_fields", (&self.fields).into()));
+            self.bindings = Some([
+                self.fields_kernel.bind(gpu, &res),
+                self.plane.bind(gpu, &res),
+                self.surface.bind(gpu, &res),
+            ]);
         }
+        let [on_particles, on_plane, on_surface] = self.bindings.as_ref().unwrap();
         let mut rec = Recorder::new(gpu, None);
-        rec.dispatch(&self.kernel, self.bindings.as_ref().unwrap(), w * h);
+        rec.dispatch(&self.fields_kernel, on_particles, particles as u32);
+        match view {
+            View::Plane => rec.dispatch(&self.plane, on_plane, w * h),
+            View::SurfaceFromAbove => rec.dispatch(&self.surface, on_surface, w * h),
+        }
         rec.submit();
-        buffer::read(gpu, &self.pixels, 0, count)
+        let mut px: Vec<SlicePixel> = buffer::read(gpu, &self.pixels, 0, count);
+        if view == View::SurfaceFromAbove {
+            for p in px.iter_mut().filter(|p| p.inside()) {
+                p.height += o[2] as f32;
+            }
+        }
+        px
     }
 
     /// Forget bindings (the particle arrays were reallocated).
     pub fn unbind(&mut self) {
         self.bindings = None;
     }
-}
-
-/// What a picture says about the moment it shows.
-pub struct Caption {
-    pub title: String,
-    /// (K) range of the colour bar
-    pub t_min: f64,
-    pub t_max: f64,
-    /// the melting temperature (K), drawn as an isotherm
-    pub t_melt: f64,
-    pub t_boil: f64,
-    /// beam axis in the picture's (u, v) coordinates (m), and its spot radius (m)
-    pub beam: Option<(f64, f64, f64)>,
-}
-
-/// The plot area inside a picture, and where the field goes in it.
-struct Layout {
-    width: u32,
-    height: u32,
-    fx: i64,
-    fy: i64,
-    fw: u32,
-    fh: u32,
-    scale: f64,
-}
-
-fn layout(width: u32, plane: &Plane) -> Layout {
-    let (w, h) = picture_size(width);
-    let pw = w as i64 - MARGIN_LEFT - MARGIN_RIGHT;
-    let ph = h as i64 - MARGIN_TOP - MARGIN_BOTTOM;
-    let scale = (pw as f64 / plane.width()).min(ph as f64 / plane.height());
-    let fw = ((plane.width() * scale) as u32).max(1);
-    let fh = ((plane.height() * scale) as u32).max(1);
-    Layout {
-        width: w,
-        height: h,
-        fx: MARGIN_LEFT + (pw - fw as i64) / 2,
-        fy: MARGIN_TOP + (ph - fh as i64) / 2,
-        fw,
-        fh,
-        scale,
-    }
-}
-
-/// The pixel of a picture of `width` that shows the point (u, v) of `plane` (m, in the plane's
-/// own coordinates, as its axes label them).
-pub fn pixel_of(width: u32, plane: &Plane, u: f64, v: f64) -> (i64, i64) {
-    let l = layout(width, plane);
-    (
-        l.fx + ((u - plane.u0) * l.scale) as i64,
-        l.fy + l.fh as i64 - 1 - ((v - plane.v0) * l.scale) as i64,
-    )
-}
-
-/// The sample grid a picture of `width` needs for `plane`.
-pub fn grid_for(width: u32, plane: &Plane) -> (u32, u32) {
-    let l = layout(width, plane);
-    (l.fw, l.fh)
-}
-
-fn axes(c: &mut Canvas, l: &Layout, plane: &Plane) {
-    c.frame(l.fx - 1, l.fy - 1, l.fw as i64 + 2, l.fh as i64 + 2, BLACK);
-    let mm = |v: f64| v * 1e3;
-    let ticks = |lo: f64, hi: f64| {
-        let span = hi - lo;
-        let raw = span / 6.0;
-        let mag = 10f64.powf(raw.log10().floor());
-        let step = [1.0, 2.0, 5.0, 10.0]
-            .iter()
-            .map(|m| m * mag)
-            .find(|s| span / s <= 7.0)
-            .unwrap_or(10.0 * mag);
-        let mut t = (lo / step).ceil() * step;
-        let mut v = Vec::new();
-        while t <= hi + 1e-9 * step {
-            v.push(t);
-            t += step;
-        }
-        v
-    };
-    let (u0, u1) = (mm(plane.u0), mm(plane.u0 + plane.width()));
-    for t in ticks(u0, u1) {
-        let x = l.fx + ((t - u0) / (u1 - u0) * l.fw as f64) as i64;
-        c.line(x, l.fy + l.fh as i64 + 1, x, l.fy + l.fh as i64 + 5, BLACK);
-        let s = fmt_tick(t);
-        c.text(
-            x - Canvas::text_width(&s, 1) / 2,
-            l.fy + l.fh as i64 + 8,
-            &s,
-            1,
-            BLACK,
-        );
-    }
-    let label = format!("{} (mm)", plane.u_name);
-    c.text(
-        l.fx + l.fw as i64 / 2 - Canvas::text_width(&label, 1) / 2,
-        l.fy + l.fh as i64 + 22,
-        &label,
-        1,
-        BLACK,
-    );
-    let (v0, v1) = (mm(plane.v0), mm(plane.v0 + plane.height()));
-    for t in ticks(v0, v1) {
-        let y = l.fy + l.fh as i64 - ((t - v0) / (v1 - v0) * l.fh as f64) as i64;
-        c.line(l.fx - 5, y, l.fx - 1, y, BLACK);
-        let s = fmt_tick(t);
-        c.text(l.fx - 8 - Canvas::text_width(&s, 1), y - 4, &s, 1, BLACK);
-    }
-    let label = format!("{} (mm)", plane.v_name);
-    c.text(4, l.fy - 14, &label, 1, BLACK);
-}
-
-fn beam_marker(c: &mut Canvas, l: &Layout, plane: &Plane, cap: &Caption, top_view: bool) {
-    let Some((bu, bv, r)) = cap.beam else { return };
-    let x = l.fx + ((bu - plane.u0) * l.scale) as i64;
-    if top_view {
-        let y = l.fy + l.fh as i64 - ((bv - plane.v0) * l.scale) as i64;
-        let rp = (r * l.scale).max(2.0);
-        for k in 0..64 {
-            let a = k as f64 / 64.0 * std::f64::consts::TAU;
-            c.set(x + (rp * a.cos()) as i64, y + (rp * a.sin()) as i64, WHITE);
-        }
-    } else {
-        // A small arrow above the plot pointing down at the axis.
-        for d in 0..6 {
-            c.line(x - d, l.fy - 8 - d, x + d, l.fy - 8 - d, BLACK);
-        }
-    }
-}
-
-fn colour_bar(c: &mut Canvas, l: &Layout, cap: &Caption) {
-    let x = l.width as i64 - MARGIN_RIGHT + 18;
-    let (y0, h) = (
-        MARGIN_TOP + 10,
-        l.height as i64 - MARGIN_TOP - MARGIN_BOTTOM - 20,
-    );
-    for k in 0..h {
-        let s = 1.0 - k as f64 / (h - 1) as f64;
-        c.rect(x, y0 + k, 18, 1, colormap::color(s));
-    }
-    c.frame(x - 1, y0 - 1, 20, h + 2, BLACK);
-    let n = 6;
-    for k in 0..=n {
-        let t = cap.t_min + (cap.t_max - cap.t_min) * k as f64 / n as f64;
-        let y = y0 + h - 1 - ((h - 1) as f64 * k as f64 / n as f64) as i64;
-        c.line(x + 19, y, x + 23, y, BLACK);
-        c.text(x + 26, y - 4, &format!("{t:.0}"), 1, BLACK);
-    }
-    let ym =
-        y0 + h - 1 - ((cap.t_melt - cap.t_min) / (cap.t_max - cap.t_min) * (h - 1) as f64) as i64;
-    if ym >= y0 && ym < y0 + h {
-        c.line(x - 4, ym, x + 22, ym, ISOTHERM);
-    }
-    c.text(x - 6, y0 - 14, "T (K)", 1, BLACK);
-}
-
-/// A temperature picture from samples (row 0 at v = 0).
-pub fn temperature_picture(
-    width: u32,
-    plane: &Plane,
-    px: &[[f32; 4]],
-    cap: &Caption,
-    top_view: bool,
-) -> Canvas {
-    let l = layout(width, plane);
-    let mut c = Canvas::new(l.width, l.height, WHITE);
-    let inside = |p: &[f32; 4]| p[1] >= 0.5;
-    let at = |i: u32, j: u32| &px[(j * l.fw + i) as usize];
-    for j in 0..l.fh {
-        for i in 0..l.fw {
-            let p = at(i, j);
-            let col = if inside(p) {
-                colormap::color((p[0] as f64 - cap.t_min) / (cap.t_max - cap.t_min))
-            } else {
-                EMPTY
-            };
-            c.set(l.fx + i as i64, l.fy + (l.fh - 1 - j) as i64, col);
-        }
-    }
-    // The melting isotherm: material pixels at or above T_m with a colder material neighbour.
-    let tm = cap.t_melt as f32;
-    for j in 1..l.fh.saturating_sub(1) {
-        for i in 1..l.fw.saturating_sub(1) {
-            let p = at(i, j);
-            if inside(p) && p[0] >= tm {
-                let colder = [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)]
-                    .iter()
-                    .any(|&(a, b)| inside(at(a, b)) && at(a, b)[0] < tm);
-                if colder {
-                    c.set(l.fx + i as i64, l.fy + (l.fh - 1 - j) as i64, ISOTHERM);
-                }
-            }
-        }
-    }
-    axes(&mut c, &l, plane);
-    colour_bar(&mut c, &l, cap);
-    beam_marker(&mut c, &l, plane, cap, top_view);
-    c.text(MARGIN_LEFT, 8, &cap.title, 1, BLACK);
-    c
-}
-
-/// Phase colours: solid, liquid, gas (vapour), resolidified (fused, now solid).
-pub const PHASES: [(&str, Rgb); 4] = [
-    ("solid", [150, 150, 160]),
-    ("liquid", [230, 90, 30]),
-    ("gas", [250, 230, 120]),
-    ("resolidified", [60, 110, 200]),
-];
-
-/// The phase map from the same samples.
-pub fn phase_picture(width: u32, plane: &Plane, px: &[[f32; 4]], cap: &Caption) -> Canvas {
-    let l = layout(width, plane);
-    let mut c = Canvas::new(l.width, l.height, WHITE);
-    for j in 0..l.fh {
-        for i in 0..l.fw {
-            let p = &px[(j * l.fw + i) as usize];
-            let col = if p[1] < 0.5 {
-                EMPTY
-            } else if p[0] as f64 > cap.t_boil {
-                PHASES[2].1
-            } else if p[2] >= 0.5 {
-                PHASES[1].1
-            } else if p[3] >= 0.5 {
-                PHASES[3].1
-            } else {
-                PHASES[0].1
-            };
-            c.set(l.fx + i as i64, l.fy + (l.fh - 1 - j) as i64, col);
-        }
-    }
-    axes(&mut c, &l, plane);
-    beam_marker(&mut c, &l, plane, cap, false);
-    let widest = PHASES
-        .iter()
-        .map(|p| Canvas::text_width(p.0, 1))
-        .max()
-        .unwrap_or(0);
-    let x = l.width as i64 - widest - 24;
-    for (k, (name, col)) in PHASES.iter().enumerate() {
-        let y = MARGIN_TOP + 12 + 18 * k as i64;
-        c.rect(x, y, 12, 12, *col);
-        c.frame(x, y, 12, 12, BLACK);
-        c.text(x + 16, y + 2, name, 1, BLACK);
-    }
-    c.text(MARGIN_LEFT, 8, &cap.title, 1, BLACK);
-    c
-}
-
-pub fn save(c: &Canvas, path: &Path) -> Result<()> {
-    c.save(path)
 }
 
 #[cfg(test)]
@@ -390,6 +238,21 @@ mod tests {
             "slice",
             "SliceParams",
             [origin, axis_u, axis_v, size]
+        );
+        crate::assert_wgsl_layout!(
+            super::SlicePixel,
+            "slice",
+            "SlicePixel",
+            [
+                temperature,
+                occupancy,
+                liquid_fraction,
+                fusion_margin,
+                peak_temperature,
+                height,
+                pad0,
+                pad1
+            ]
         );
     }
 }

@@ -353,16 +353,19 @@ impl Simulation {
         self.heat.read_sim(gpu)
     }
 
-    /// Samples temperature, occupancy, liquid and fused fractions on a plane (w x h pixels).
+    /// Samples the fields on a plane, or the surface seen from above it (w x h pixels).
     pub fn sample_plane(
         &mut self,
         gpu: &Gpu,
         plane: &crate::output::slices::Plane,
+        view: crate::output::slices::View,
         w: u32,
         h: u32,
-    ) -> Vec<[f32; 4]> {
+    ) -> Vec<crate::output::slices::SlicePixel> {
         let pool = pool(&self.state, &self.nb, &self.heat);
-        self.sampler.sample(gpu, &pool, plane, w, h)
+        let n = self.state.n as u64;
+        let dx = self.case.dx();
+        self.sampler.sample(gpu, &pool, n, plane, view, (w, h), dx)
     }
 
     /// The beam's share of every particle at the last heat step (kg of its cell inside the
@@ -410,5 +413,7 @@ fn pool<'a>(
         ("enthalpy0", (&st.enthalpy0).into()),
         ("peak", (&st.peak).into()),
         ("partials", (&heat.partials).into()),
+        ("materials", (&heat.materials).into()),
+        ("material_rows", (&heat.material_rows).into()),
     ]
 }

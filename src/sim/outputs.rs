@@ -3,7 +3,8 @@
 use super::{Simulation, Snapshot};
 use crate::error::{Error, Result};
 use crate::gpu::Gpu;
-use crate::output::slices::{self, Caption, Plane};
+use crate::output::pictures::{self, Caption};
+use crate::output::slices::{Plane, View};
 use crate::output::vtk;
 use std::path::{Path, PathBuf};
 
@@ -105,7 +106,6 @@ pub fn planes(
         lo[a] = lo[a].max(c.domain_min[a]);
         hi[a] = hi[a].min(c.domain_max[a]);
     }
-    let top = crate::weld::metrics::surface(c);
     let (bx, by) = beam.map_or((0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])), |b| {
         (b.now_x, b.y)
     });
@@ -120,7 +120,9 @@ pub fn planes(
         u0: lo[0],
         v0: lo[2],
     };
-    let zt = through.map_or(top - 0.5 * dx, |p| p[2]);
+    // The top view looks down on the surface from above the bodies (a slice at the point's
+    // height when pictures are taken through a point).
+    let zt = through.map_or(hi[2], |p| p[2]);
     let top_plane = Plane {
         origin: [lo[0], lo[1], zt],
         u: [hi[0] - lo[0], 0.0, 0.0],
@@ -183,18 +185,27 @@ fn pictures_at(
         });
         format!("{view}, t = {time:.4} s{b}")
     };
+    let surface_z = crate::weld::metrics::surface(&sim.case);
     let mut out = Vec::new();
+    let mut save = |pic: crate::output::canvas::Canvas, view: &str| -> Result<()> {
+        let path = dir.join(format!("{view}{suffix}.png"));
+        pictures::save(&pic, &path)?;
+        out.push(path);
+        Ok(())
+    };
     for (name, plane) in planes(&sim.case, beam.as_ref(), through) {
-        let (w, h) = slices::grid_for(width, &plane);
-        let px = sim.sample_plane(gpu, &plane, w, h);
+        let (w, h) = pictures::grid_for(width, &plane);
+        let from_above = name == "top" && through.is_none();
+        let view = if from_above {
+            View::SurfaceFromAbove
+        } else {
+            View::Plane
+        };
+        let px = sim.sample_plane(gpu, &plane, view, w, h);
         let beam_uv = beam.as_ref().map(|b| match name {
-            "side" => (
-                b.now_x,
-                crate::weld::metrics::surface(&sim.case),
-                b.spot_radius,
-            ),
+            "side" => (b.now_x, surface_z, b.spot_radius),
             "top" => (b.now_x, b.y, b.spot_radius),
-            _ => (b.y, crate::weld::metrics::surface(&sim.case), b.spot_radius),
+            _ => (b.y, surface_z, b.spot_radius),
         });
         let caption = |view: &str| Caption {
             title: title(view),
@@ -206,18 +217,38 @@ fn pictures_at(
         };
         let label = match name {
             "side" => format!("side view, joint plane y = {:.2} mm", plane.origin[1] * 1e3),
-            "top" => "top surface".to_owned(),
+            "top" if from_above => "top surface seen from above".to_owned(),
+            "top" => format!("plane z = {:.2} mm", plane.origin[2] * 1e3),
             _ => format!("cross-section x = {:.2} mm", plane.origin[0] * 1e3),
         };
-        let pic = slices::temperature_picture(width, &plane, &px, &caption(&label), name == "top");
-        let path = dir.join(format!("{name}{suffix}.png"));
-        slices::save(&pic, &path)?;
-        out.push(path);
-        if name == "side" {
-            let pic = slices::phase_picture(width, &plane, &px, &caption("phases, joint plane"));
-            let path = dir.join(format!("phase{suffix}.png"));
-            slices::save(&pic, &path)?;
-            out.push(path);
+        let pic =
+            pictures::temperature_picture(width, &plane, &px, &caption(&label), name == "top");
+        save(pic, name)?;
+        match name {
+            "side" => {
+                let cap = caption("phases, joint plane");
+                save(pictures::phase_picture(width, &plane, &px, &cap), "phase")?;
+            }
+            "top" if from_above => {
+                let cap = caption("height of the top surface");
+                let pic = pictures::height_picture(width, &plane, &px, surface_z, &cap);
+                save(pic, "height")?;
+            }
+            "cross" if through.is_none() => {
+                // The macrosection at the weld's section, behind the beam, where the metal has
+                // solidified (the cross view above is at the beam).
+                let mut section = plane.clone();
+                if let Some(b) = beam.as_ref() {
+                    section.origin[0] = crate::weld::metrics::section_x(&sim.case, b);
+                }
+                let px = sim.sample_plane(gpu, &section, View::Plane, w, h);
+                let label = format!("macrosection x = {:.2} mm", section.origin[0] * 1e3);
+                let haz = sim.case.spec.weld.haz_temperature;
+                let pic =
+                    pictures::macrosection_picture(width, &section, &px, haz, &caption(&label));
+                save(pic, "macro")?;
+            }
+            _ => {}
         }
     }
     Ok(out)

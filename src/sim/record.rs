@@ -140,11 +140,12 @@ impl Output {
 }
 
 const WELD_HEADER: &str = "time_s,beam_x_m,penetration_depth_m,width_m,fusion_area_m2,achieved,\
-gap_bridged_fraction,gap_open_ahead,evaporated_mass_kg";
+gap_bridged_fraction,gap_open_ahead,evaporated_mass_kg,top_underfill_m,top_reinforcement_m,\
+bead_top_width_m,root_sag_m";
 
 fn weld_row(t: f64, beam_x: f64, w: &crate::weld::WeldAnswers) -> String {
     format!(
-        "{t:.9e},{beam_x:.6e},{:.6e},{:.6e},{:.6e},{},{},{},{:.6e}",
+        "{t:.9e},{beam_x:.6e},{:.6e},{:.6e},{:.6e},{},{},{},{:.6e},{}",
         w.penetration_depth_m,
         w.width_m,
         w.fusion_area_m2,
@@ -152,7 +153,8 @@ fn weld_row(t: f64, beam_x: f64, w: &crate::weld::WeldAnswers) -> String {
         w.gap_bridged_fraction
             .map_or(String::new(), |g| format!("{g:.4}")),
         w.gap_open_ahead.map_or(String::new(), |g| g.to_string()),
-        w.evaporated_mass_kg
+        w.evaporated_mass_kg,
+        crate::weld::bead::csv_columns(w.bead.as_ref()).join(",")
     )
 }
 

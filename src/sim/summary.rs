@@ -125,6 +125,33 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
             w.fusion_area_m2 * 1e6,
             w.section_x_m * 1e3
         );
+        if let Some(b) = &w.bead {
+            r += &format!(
+                "bead (x = {:.2} to {:.2} mm): top {}, top width {:.3} mm, root {}\n",
+                b.from_x_m * 1e3,
+                b.to_x_m * 1e3,
+                if b.top_underfill_m >= b.top_reinforcement_m.max(0.0) {
+                    format!(
+                        "underfill {:.3} mm (its highest point {:+.3} mm)",
+                        b.top_underfill_m * 1e3,
+                        b.top_reinforcement_m * 1e3
+                    )
+                } else {
+                    format!(
+                        "reinforcement {:.3} mm (its lowest point {:+.3} mm)",
+                        b.top_reinforcement_m * 1e3,
+                        -b.top_underfill_m * 1e3
+                    )
+                },
+                b.top_width_m * 1e3,
+                b.root_sag_m
+                    .map_or("not fused through".to_owned(), |s| if s >= 0.0 {
+                        format!("sag {:.3} mm below the bottom face", s * 1e3)
+                    } else {
+                        format!("{:.3} mm above the bottom face", -s * 1e3)
+                    })
+            );
+        }
         if let Some(g) = w.gap_bridged_fraction {
             r += &format!(
                 "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",

@@ -18,13 +18,15 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The answers a level reports, by their summary keys.
-pub const ANSWERS: [&str; 6] = [
+pub const ANSWERS: [&str; 8] = [
     "penetration_depth_m",
     "width_m",
     "fusion_area_m2",
     "gap_bridged_fraction",
     "evaporated_mass_kg",
     "peak_temperature_K",
+    "top_underfill_m",
+    "bead_top_width_m",
 ];
 
 /// Safety factors of the grid convergence index: three or more grids, two grids (or no order).
@@ -307,6 +309,10 @@ fn level_of(p: &Point) -> Level {
     }
     answers.insert("evaporated_mass_kg".into(), w.evaporated_mass_kg);
     answers.insert("peak_temperature_K".into(), p.peak_temperature);
+    if let Some(b) = &w.bead {
+        answers.insert("top_underfill_m".into(), b.top_underfill_m);
+        answers.insert("bead_top_width_m".into(), b.top_width_m);
+    }
     Level {
         dx_m: p.values[0],
         particles: p.particles,

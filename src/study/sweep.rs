@@ -23,7 +23,8 @@ pub fn parse_shard(s: &str) -> Result<(usize, usize)> {
 }
 
 pub const CSV_HEADER_ANSWERS: &str = "penetration_depth_m,width_m,fusion_area_m2,achieved,\
-thickness_m,gap_bridged_fraction,evaporated_mass_kg,evaporated_depth_m,transmitted_J,peak_temperature_K";
+thickness_m,gap_bridged_fraction,evaporated_mass_kg,evaporated_depth_m,transmitted_J,peak_temperature_K,\
+top_underfill_m,top_reinforcement_m,bead_top_width_m,root_sag_m";
 
 fn csv_row(index: usize, p: &Point) -> String {
     let w = &p.weld;
@@ -42,6 +43,7 @@ fn csv_row(index: usize, p: &Point) -> String {
         format!("{:.6e}", w.transmitted_j),
         format!("{:.1}", p.peak_temperature),
     ]);
+    cols.extend(crate::weld::bead::csv_columns(w.bead.as_ref()));
     cols.join(",")
 }
 

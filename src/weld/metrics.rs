@@ -39,6 +39,10 @@ pub struct WeldAnswers {
     /// beam energy that found no particle in the cone (J)
     #[serde(rename = "transmitted_J")]
     pub transmitted_j: f64,
+    /// the bead's shape: underfill, reinforcement, root sag, top width; absent before the
+    /// beam has moved or where nothing on the surface has fused
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bead: Option<super::bead::Bead>,
 }
 
 /// Where the beam is and has been.
@@ -128,6 +132,14 @@ pub fn thickness(case: &Case) -> f64 {
         .map_or(0.0, |b| top - b.min[2])
 }
 
+/// The section a welder would cut: the middle of the track so far, unless the case says (m).
+pub fn section_x(case: &Case, beam: &BeamTrack) -> f64 {
+    case.spec
+        .weld
+        .section_x
+        .unwrap_or(0.5 * (beam.start_x + beam.now_x))
+}
+
 /// Has been liquid and is still present.
 fn fused_now(s: &Snapshot, i: usize) -> bool {
     s.fused(i) && !s.removed(i)
@@ -151,12 +163,7 @@ pub fn measure(
         transmitted_j,
         ..Default::default()
     };
-    // The section a welder would cut: the middle of the track so far, unless the case says.
-    let section = case
-        .spec
-        .weld
-        .section_x
-        .unwrap_or(0.5 * (beam.start_x + beam.now_x));
+    let section = section_x(case, beam);
     a.section_x_m = section;
     if !fused.is_empty() {
         let field = FusionField::new(s, case);
@@ -196,6 +203,7 @@ pub fn measure(
             hi[1] - lo[1],
             top - lo[2],
         );
+        a.bead = super::bead::measure(case, &field, beam, top, thickness);
     }
     a.achieved = thickness > 0.0 && a.penetration_depth_m >= 0.75 * thickness;
     // Evaporated depth: the evaporated volume over the bead's top area so far.

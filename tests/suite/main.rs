@@ -19,4 +19,5 @@ mod heat_stefan;
 mod heat_surface;
 mod memory_estimate;
 mod neighbour_search;
+mod pictures;
 mod weld_cases;

@@ -5,7 +5,7 @@ use crate::common;
 
 use ebweld::case;
 use ebweld::output::plot::PALETTE;
-use ebweld::output::{colormap, slices};
+use ebweld::output::{colormap, pictures};
 use ebweld::sim::outputs::planes;
 use ebweld::weld::metrics::{beam_track, surface};
 use std::path::{Path, PathBuf};
@@ -74,7 +74,7 @@ fn no_gap_weld_penetrates_three_quarters_and_its_pictures_show_it() {
     // Pictures at the documented paths and size, not uniform.
     let c = case::load(&root().join("cases/iron_nogap_ci.toml").to_string_lossy()).unwrap();
     let width = c.spec.output.image_width;
-    let (w_px, h_px) = slices::picture_size(width);
+    let (w_px, h_px) = pictures::picture_size(width);
     let mut files: Vec<PathBuf> = ["side", "top", "cross", "phase"]
         .iter()
         .map(|v| out.join(format!("{v}.png")))
@@ -123,8 +123,8 @@ fn no_gap_weld_penetrates_three_quarters_and_its_pictures_show_it() {
         .unwrap()
         .to_rgb8();
     // The spot: within a spot radius of the axis, in the top spacing of the plate.
-    let (x0, z0) = slices::pixel_of(width, &side, beam.now_x - beam.spot_radius, surface(&c));
-    let (x1, z1) = slices::pixel_of(
+    let (x0, z0) = pictures::pixel_of(width, &side, beam.now_x - beam.spot_radius, surface(&c));
+    let (x1, z1) = pictures::pixel_of(
         width,
         &side,
         beam.now_x + beam.spot_radius,
@@ -186,6 +186,60 @@ fn gap_closes_behind_the_beam_and_stays_open_ahead() {
         }
     }
     assert!(checked >= 2);
+
+    // The side view on the joint plane shows the gap ahead of the beam empty (no plate seen
+    // through it): every frame while the beam travels, from two spot radii ahead of the axis to
+    // two spacings before the gap's end, a spacing inside its top and bottom.
+    let g = ebweld::weld::metrics::find_gap(&c).unwrap();
+    let width = c.spec.output.image_width;
+    let interval = c.spec.output.interval.unwrap();
+    let mut frames = 0;
+    for k in 1.. {
+        let t = k as f64 * interval;
+        let path = out.join("slices").join(format!("side_{k:04}.png"));
+        let beam = beam_track(&c, t).unwrap();
+        let from = beam.now_x + 2.0 * beam.spot_radius;
+        if !path.exists() || from > g.x[1] - 2.0 * c.dx() {
+            break;
+        }
+        let img = image::open(&path).unwrap().to_rgb8();
+        let side = planes(&c, Some(&beam), None)[0].1.clone();
+        let (x0, z0) = pictures::pixel_of(width, &side, from, g.z[1] - c.dx());
+        let (x1, z1) = pictures::pixel_of(width, &side, g.x[1] - 2.0 * c.dx(), g.z[0] + c.dx());
+        let mut material = 0;
+        for py in z0..=z1 {
+            for px in x0..=x1 {
+                material += (img.get_pixel(px as u32, py as u32).0 != pictures::EMPTY) as usize;
+            }
+        }
+        let area = (x1 - x0 + 1) * (z1 - z0 + 1);
+        println!(
+            "side view at t = {t:.2} s: {material} of {area} pixels of the open gap ahead show material"
+        );
+        assert_eq!(
+            material,
+            0,
+            "{}: the open gap shows material",
+            path.display()
+        );
+        frames += 1;
+    }
+    assert!(frames >= 2, "only {frames} frames with the gap open ahead");
+
+    // The bead: the melt that filled the gap came from the top, which sank below the plates.
+    let bead = &s["weld"]["bead"];
+    let underfill = bead["top_underfill_m"].as_f64().unwrap();
+    println!(
+        "bead: underfill {:.3} mm, reinforcement {:.3} mm, top width {:.3} mm, root sag {:?} mm",
+        underfill * 1e3,
+        bead["top_reinforcement_m"].as_f64().unwrap() * 1e3,
+        bead["top_width_m"].as_f64().unwrap() * 1e3,
+        bead["root_sag_m"].as_f64().map(|v| v * 1e3)
+    );
+    assert!(
+        underfill > 0.0,
+        "the bead over a filled gap is not below the top"
+    );
 }
 
 #[test]

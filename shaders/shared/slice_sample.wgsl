@@ -1,0 +1,77 @@
+// Sampling the particle fields at a point for the pictures (slice.wgsl, slice_surface.wgsl).
+// Importing this file binds pos, vel, info and slice_fields (written by slice_fields.wgsl) at
+// group 0 bindings 1 to 4.
+#import cells
+#import kernel
+#import flags
+
+struct SliceParams {
+    origin: vec4<f32>,
+    axis_u: vec4<f32>,
+    axis_v: vec4<f32>,
+    // x: width, y: height (pixels)
+    size: vec4<u32>,
+}
+
+// One pixel's values: see SlicePixel in output/slices.rs.
+struct SlicePixel {
+    temperature: f32,
+    occupancy: f32,
+    liquid_fraction: f32,
+    fusion_margin: f32,
+    peak_temperature: f32,
+    // of the surface views: the surface's height above the domain's floor (m), -1 where the
+    // column holds no material
+    height: f32,
+    pad0: f32,
+    pad1: f32,
+}
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+// per particle: temperature, liquid fraction, fusion margin, peak temperature
+@group(0) @binding(4) var<storage, read> slice_fields: array<vec4<f32>>;
+
+// The pixel from kernel-weighted sums: occupancy and the fields' weighted sums (Shepard).
+fn pixel_from(occupancy: f32, sums: vec4<f32>) -> SlicePixel {
+    var out: SlicePixel;
+    out.occupancy = occupancy;
+    out.height = -1.0;
+    if (occupancy > 0.0) {
+        let f = sums / occupancy;
+        out.temperature = f.x;
+        out.liquid_fraction = f.y;
+        out.fusion_margin = f.z;
+        out.peak_temperature = f.w;
+    }
+    return out;
+}
+
+// The pixel at x.
+fn sample_at(x: vec3<f32>) -> SlicePixel {
+    var occupancy = 0.0;
+    var sums = vec4<f32>(0.0);
+    // Points outside the domain are empty.
+    if (all(x >= vec3<f32>(0.0)) && all(x <= params.length.xyz)) {
+        let c = cell_coord(x);
+        let segments = segment_count();
+        for (var s = 0u; s < segments; s = s + 1u) {
+            let seg = cell_segment(c, s);
+            for (var j = seg.a; j < seg.b; j = j + 1u) {
+                let inf = info[j];
+                if (has(inf, REMOVED)) {
+                    continue;
+                }
+                let pj = pos[j];
+                let wk = kernel_w(length(x - (pj.xyz + seg.offset)));
+                if (wk > 0.0) {
+                    let vw = pj.w / vel[j].w * wk;
+                    occupancy = occupancy + vw;
+                    sums = sums + vw * slice_fields[j];
+                }
+            }
+        }
+    }
+    return pixel_from(occupancy, sums);
+}

@@ -1,0 +1,26 @@
+// The per-particle fields the pictures average (shaders/shared/slice_sample.wgsl), computed
+// once per picture set rather than once per pixel and neighbour: temperature, liquid fraction,
+// fusion margin ((peak enthalpy - the fused threshold) / latent heat of fusion) and peak
+// temperature.
+#import index
+#import params
+#import flags
+#import material
+
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read> thermal: array<vec4<f32>>;
+@group(0) @binding(5) var<storage, read> peak: array<f32>;
+@group(0) @binding(6) var<storage, read_write> slice_fields: array<vec4<f32>>;
+
+@compute @workgroup_size(WG)
+fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
+    let i = thread_index(gid, nwg);
+    if (i >= params.counts.x) {
+        return;
+    }
+    let inf = info[i];
+    let m = materials[material_of(inf)];
+    let hp = peak[i];
+    let margin = (hp - m.melt.z - 0.5 * m.melt.w) / m.melt.w;
+    slice_fields[i] = vec4<f32>(thermal[i].x, thermal[i].w, margin, temperature_of(m, hp));
+}
