@@ -7,6 +7,7 @@ pub mod interrupt;
 pub mod outputs;
 pub mod probes;
 mod record;
+pub mod report_page;
 pub mod run;
 pub mod summary;
 

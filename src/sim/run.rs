@@ -224,6 +224,7 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
             }
             let s = summary_at(gpu, &sim, &out, wall, timer_ref, false, Some(e.to_string()));
             let _ = write_summary(&summary_path, &s);
+            let _ = super::report_page::write(&opts.out, &s);
             return Err(e);
         }
     }
@@ -234,6 +235,7 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     let wall = start.elapsed().as_secs_f64();
     let summary = summary_at(gpu, &sim, &out, wall, timer_ref, true, None);
     write_summary(&summary_path, &summary)?;
+    super::report_page::write(&opts.out, &summary)?;
     if opts.profile && timer.enabled() {
         eprint!("time per kernel:\n{}", timer.profile().table());
     }

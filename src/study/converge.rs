@@ -227,7 +227,43 @@ impl Study {
         if self.levels.len() >= 2 {
             self.plot(&out.join("converge.png"))?;
         }
-        Ok(())
+        self.page(out)
+    }
+
+    /// `out`/report.html: the levels, the extrapolation with its error, the picture.
+    fn page(&self, out: &Path) -> Result<()> {
+        let mut r = crate::output::report::Report::new(&format!("ebweld converge: {}", self.case));
+        r.paragraph(&format!(
+            "{} levels, spacing ratio {:.4}; errors are those of the finest level (grid \
+             convergence index).",
+            self.levels.len(),
+            self.ratio
+        ));
+        let mut rows = vec![vec![
+            "answer".to_owned(),
+            "extrapolated".to_owned(),
+            "error of the finest level".to_owned(),
+            "relative".to_owned(),
+            "observed order".to_owned(),
+        ]];
+        for (k, e) in &self.extrapolated {
+            rows.push(vec![
+                k.clone(),
+                format!("{:.6e}", e.value),
+                format!("{:.3e}", e.error),
+                format!("{:.1}%", e.relative_error * 100.0),
+                e.order.map_or("-".into(), |o| format!("{o:.2}")),
+            ]);
+        }
+        r.heading("Answers and their errors");
+        r.table(&rows);
+        r.heading("Levels");
+        r.text_block(&self.table());
+        r.picture(
+            &out.join("converge.png"),
+            "answers against dx and error against wall time",
+        )?;
+        r.write(&out.join("report.html"))
     }
 
     /// Two panels: every answer over its extrapolated value against dx, and every answer's

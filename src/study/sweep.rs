@@ -185,6 +185,7 @@ pub fn sweep(
     write_rows(&path, &rows)?;
     if shard.is_none_or(|(_, n)| n == 1) {
         heatmap::draw(grid, &read_points(&path)?, &out.join("sweep.png"))?;
+        page(out, &path)?;
     }
     if failed > 0 {
         progress(&format!(
@@ -289,5 +290,23 @@ pub fn merge(dirs: &[String], out: &Path) -> Result<PathBuf> {
         .collect();
     let grid = Grid { keys, values };
     heatmap::draw(&grid, &read_points(&path)?, &out.join("sweep.png"))?;
+    page(out, &path)?;
     Ok(path)
+}
+
+/// `out`/report.html: the process map and the table of points.
+fn page(out: &Path, csv: &Path) -> Result<()> {
+    let mut r = crate::output::report::Report::new("ebweld sweep: process map");
+    r.picture(&out.join("sweep.png"), "process map")?;
+    let text = std::fs::read_to_string(csv).map_err(|e| Error::Io {
+        path: csv.display().to_string(),
+        source: e,
+    })?;
+    let rows: Vec<Vec<String>> = text
+        .lines()
+        .map(|l| l.split(',').map(str::to_owned).collect())
+        .collect();
+    r.heading("Points");
+    r.table(&rows);
+    r.write(&out.join("report.html"))
 }

@@ -17,6 +17,7 @@ mod heat_1d;
 mod heat_beam;
 mod heat_stefan;
 mod heat_surface;
+mod independent_readers;
 mod memory_estimate;
 mod neighbour_search;
 mod pictures;
