@@ -1,7 +1,9 @@
-//! A small RGB canvas for the PNG outputs: rectangles, lines, 8x8 bitmap text, and saving.
+//! A small RGB canvas for the PNG pictures: rectangles, lines, antialiased text (DejaVu Sans,
+//! embedded, rendered by ab_glyph), and saving. The plots are drawn by plotters (output::plot).
 
 use crate::error::{Error, Result};
-use font8x8::UnicodeFonts;
+use ab_glyph::{Font, FontRef, PxScale, ScaleFont};
+use std::sync::OnceLock;
 
 pub type Rgb = [u8; 3];
 
@@ -21,6 +23,15 @@ impl Canvas {
             width,
             height,
             pixels: vec![background; (width * height) as usize],
+        }
+    }
+
+    /// A canvas from packed RGB bytes (a plotters bitmap).
+    pub fn from_rgb(width: u32, height: u32, bytes: &[u8]) -> Canvas {
+        Canvas {
+            width,
+            height,
+            pixels: bytes.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect(),
         }
     }
 
@@ -84,27 +95,52 @@ impl Canvas {
         }
     }
 
-    /// Text with its top-left corner at (x, y), each glyph `scale` x 8 pixels.
+    /// Text with its top-left corner at (x, y); `scale` 1 is the pictures' label size (12 px),
+    /// each step above it 6 px larger.
     pub fn text(&mut self, x: i64, y: i64, s: &str, scale: i64, c: Rgb) {
-        for (k, ch) in s.chars().enumerate() {
-            let glyph = font8x8::BASIC_FONTS
-                .get(ch)
-                .or_else(|| font8x8::BASIC_FONTS.get('?'))
-                .unwrap();
-            let gx = x + k as i64 * 8 * scale;
-            for (row, bits) in glyph.iter().enumerate() {
-                for col in 0..8 {
-                    if bits >> col & 1 == 1 {
-                        self.rect(gx + col * scale, y + row as i64 * scale, scale, scale, c);
-                    }
-                }
+        let font = font().as_scaled(px(scale));
+        let baseline = y as f32 + font.ascent();
+        let mut pen = x as f32;
+        let mut last = None;
+        for ch in s.chars() {
+            let id = font.glyph_id(ch);
+            if let Some(prev) = last {
+                pen += font.kern(prev, id);
             }
+            let glyph = id.with_scale_and_position(px(scale), ab_glyph::point(pen, baseline));
+            if let Some(outline) = font.outline_glyph(glyph) {
+                let b = outline.px_bounds();
+                outline.draw(|gx, gy, cover| {
+                    let (px, py) = (b.min.x as i64 + gx as i64, b.min.y as i64 + gy as i64);
+                    if px >= 0 && py >= 0 && (px as u32) < self.width && (py as u32) < self.height {
+                        let bg = self.get(px as u32, py as u32);
+                        let a = cover.clamp(0.0, 1.0);
+                        let mix = |k: usize| {
+                            (bg[k] as f32 + a * (c[k] as f32 - bg[k] as f32)).round() as u8
+                        };
+                        self.set(px, py, [mix(0), mix(1), mix(2)]);
+                    }
+                });
+            }
+            pen += font.h_advance(id);
+            last = Some(id);
         }
     }
 
     /// Width in pixels of `s` at `scale`.
     pub fn text_width(s: &str, scale: i64) -> i64 {
-        s.chars().count() as i64 * 8 * scale
+        let font = font().as_scaled(px(scale));
+        let mut w = 0.0;
+        let mut last = None;
+        for ch in s.chars() {
+            let id = font.glyph_id(ch);
+            if let Some(prev) = last {
+                w += font.kern(prev, id);
+            }
+            w += font.h_advance(id);
+            last = Some(id);
+        }
+        w.ceil() as i64
     }
 
     pub fn save(&self, path: &std::path::Path) -> Result<()> {
@@ -120,4 +156,16 @@ impl Canvas {
             })?;
         super::write_atomic(path, png.get_ref())
     }
+}
+
+/// The embedded font (DejaVu Sans, from the `dejavu` crate).
+pub fn font() -> &'static FontRef<'static> {
+    static FONT: OnceLock<FontRef<'static>> = OnceLock::new();
+    FONT.get_or_init(|| {
+        FontRef::try_from_slice(dejavu::sans::regular()).expect("DejaVu Sans parses")
+    })
+}
+
+fn px(scale: i64) -> PxScale {
+    PxScale::from(12.0 + 6.0 * (scale.max(1) - 1) as f32)
 }

@@ -1,7 +1,9 @@
-//! Line plots to PNG: one or more series on linear or logarithmic axes, with ticks and labels.
+//! Line plots to PNG, drawn by plotters: one or more series on linear or logarithmic axes, with
+//! ticks, grid, labels and a legend.
 
-use super::canvas::{Canvas, Rgb, BLACK, GREY, WHITE};
-use crate::error::Result;
+use super::canvas::{Canvas, Rgb};
+use crate::error::{Error, Result};
+use plotters::prelude::*;
 
 pub struct Series {
     pub label: String,
@@ -22,40 +24,19 @@ pub struct Plot {
     pub height: u32,
 }
 
-/// Distinct colours for series.
-pub const PALETTE: [Rgb; 6] = [
+/// Distinct colours for series (matplotlib's "tab10").
+pub const PALETTE: [Rgb; 10] = [
     [31, 119, 180],
     [214, 39, 40],
     [44, 160, 44],
     [148, 103, 189],
     [255, 127, 14],
     [23, 190, 207],
+    [140, 86, 75],
+    [227, 119, 194],
+    [127, 127, 127],
+    [188, 189, 34],
 ];
-
-fn ticks(lo: f64, hi: f64, log: bool) -> Vec<f64> {
-    if log {
-        let (a, b) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
-        return (a..=b)
-            .map(|e| 10f64.powi(e))
-            .filter(|v| *v >= lo * 0.999 && *v <= hi * 1.001)
-            .collect();
-    }
-    let span = (hi - lo).max(1e-300);
-    let raw = span / 5.0;
-    let mag = 10f64.powf(raw.log10().floor());
-    let step = [1.0, 2.0, 5.0, 10.0]
-        .iter()
-        .map(|m| m * mag)
-        .find(|s| span / s <= 6.0)
-        .unwrap_or(10.0 * mag);
-    let mut v = (lo / step).ceil() * step;
-    let mut out = Vec::new();
-    while v <= hi + 1e-9 * step {
-        out.push(if v.abs() < 1e-12 * step { 0.0 } else { v });
-        v += step;
-    }
-    out
-}
 
 /// A number for a tick label: plain decimals with trailing zeros dropped, or an exponent.
 pub fn fmt_tick(v: f64) -> String {
@@ -71,108 +52,143 @@ pub fn fmt_tick(v: f64) -> String {
     s.to_owned()
 }
 
+/// Registers the embedded font with plotters once (it has no system fonts to find).
+pub fn register_font() {
+    static DONE: std::sync::Once = std::sync::Once::new();
+    DONE.call_once(|| {
+        let font = dejavu::sans::regular();
+        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, font);
+    });
+}
+
+/// The span of the finite (and, on a log axis, positive) values, padded; decades on a log axis.
+fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    let (mut lo, mut hi) = values
+        .filter(|v| v.is_finite() && (!log || *v > 0.0))
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        (lo, hi) = if log { (1.0, 10.0) } else { (0.0, 1.0) };
+    }
+    if log {
+        // A margin of a quarter of the span (in log), at least a factor 1.2 each side.
+        let pad = (0.25 * (hi / lo).log10()).max(1.2f64.log10());
+        (lo / 10f64.powf(pad), hi * 10f64.powf(pad))
+    } else {
+        let pad = ((hi - lo) * 0.05).max(1e-12 * hi.abs().max(1.0));
+        (lo - pad, hi + pad)
+    }
+}
+
+/// Ticks of a log axis: the decades, and 2 and 5 times them; only the decades where those
+/// would be more than ten, every digit where fewer than three.
+fn log_ticks(lo: f64, hi: f64) -> Vec<f64> {
+    let (a, b) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    let pick = |digits: &[f64]| -> Vec<f64> {
+        (a..=b)
+            .flat_map(|e| digits.iter().map(move |d| d * 10f64.powi(e)))
+            .filter(|v| *v >= lo && *v <= hi)
+            .collect()
+    };
+    let coarse = pick(&[1.0, 2.0, 5.0]);
+    if coarse.len() > 10 {
+        pick(&[1.0])
+    } else if coarse.len() >= 3 {
+        coarse
+    } else {
+        pick(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0])
+    }
+}
+
+fn colour(c: Rgb) -> RGBColor {
+    RGBColor(c[0], c[1], c[2])
+}
+
 impl Plot {
-    pub fn draw(&self) -> Canvas {
-        let mut c = Canvas::new(self.width, self.height, WHITE);
-        let (left, right, top, bottom) = (90i64, 20i64, 56i64, 60i64);
-        let (w, h) = (
-            self.width as i64 - left - right,
-            self.height as i64 - top - bottom,
-        );
-        let tr = |v: f64, log: bool| if log { v.max(1e-300).log10() } else { v };
-        let all: Vec<(f64, f64)> = self
-            .series
-            .iter()
-            .flat_map(|s| s.points.iter().copied())
-            .filter(|p| p.0.is_finite() && p.1.is_finite())
-            .filter(|p| (!self.log_x || p.0 > 0.0) && (!self.log_y || p.1 > 0.0))
-            .collect();
-        let range = |f: &dyn Fn(&(f64, f64)) -> f64, log: bool| {
-            let (mut lo, mut hi) = all
+    /// The plot drawn by plotters: frame, grid, ticks on linear or log axes, labels, legend.
+    pub fn draw(&self) -> Result<Canvas> {
+        register_font();
+        let (w, h) = (self.width, self.height);
+        let mut buf = vec![255u8; (w * h * 3) as usize];
+        let points = |s: &Series| -> Vec<(f64, f64)> {
+            s.points
                 .iter()
-                .map(f)
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                    (a.min(v), b.max(v))
-                });
-            if !lo.is_finite() {
-                (lo, hi) = (if log { 1.0 } else { 0.0 }, if log { 10.0 } else { 1.0 });
-            }
-            if log {
-                let (a, b) = (
-                    lo.log10().floor(),
-                    hi.log10().ceil().max(lo.log10().floor() + 1.0),
-                );
-                (10f64.powf(a), 10f64.powf(b))
-            } else {
-                let pad = ((hi - lo) * 0.05).max(1e-12 * hi.abs().max(1.0));
-                (lo - pad, hi + pad)
-            }
-        };
-        let (x0, x1) = range(&|p| p.0, self.log_x);
-        let (y0, y1) = range(&|p| p.1, self.log_y);
-        let px = |x: f64| {
-            left + ((tr(x, self.log_x) - tr(x0, self.log_x))
-                / (tr(x1, self.log_x) - tr(x0, self.log_x))
-                * w as f64) as i64
-        };
-        let py = |y: f64| {
-            top + h
-                - ((tr(y, self.log_y) - tr(y0, self.log_y))
-                    / (tr(y1, self.log_y) - tr(y0, self.log_y))
-                    * h as f64) as i64
-        };
-        for t in ticks(x0, x1, self.log_x) {
-            let x = px(t);
-            c.line(x, top, x, top + h, GREY);
-            let l = fmt_tick(t);
-            c.text(x - Canvas::text_width(&l, 1) / 2, top + h + 6, &l, 1, BLACK);
-        }
-        for t in ticks(y0, y1, self.log_y) {
-            let y = py(t);
-            c.line(left, y, left + w, y, GREY);
-            let l = fmt_tick(t);
-            c.text(left - 6 - Canvas::text_width(&l, 1), y - 4, &l, 1, BLACK);
-        }
-        c.frame(left, top, w, h, BLACK);
-        for s in &self.series {
-            let pts: Vec<(i64, i64)> = s
-                .points
-                .iter()
+                .copied()
                 .filter(|p| p.0.is_finite() && p.1.is_finite())
                 .filter(|p| (!self.log_x || p.0 > 0.0) && (!self.log_y || p.1 > 0.0))
-                .map(|p| (px(p.0), py(p.1)))
-                .collect();
-            if s.markers {
-                for &(x, y) in &pts {
-                    c.rect(x - 3, y - 3, 7, 7, s.color);
-                }
+                .collect()
+        };
+        let all: Vec<(f64, f64)> = self.series.iter().flat_map(points).collect();
+        let xr = range(all.iter().map(|p| p.0), self.log_x);
+        let yr = range(all.iter().map(|p| p.1), self.log_y);
+        let err = |e: &dyn std::fmt::Display| Error::Other(format!("plot {}: {e}", self.title));
+        {
+            let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| err(&e))?;
+            let mut b = ChartBuilder::on(&root);
+            b.caption(&self.title, ("sans-serif", 18))
+                .margin(12)
+                .x_label_area_size(42)
+                .y_label_area_size(64);
+            // The four axis kinds are four chart types: one macro body for all of them.
+            macro_rules! finish {
+                ($chart:expr) => {{
+                    let mut chart = $chart.map_err(|e| err(&e))?;
+                    chart
+                        .configure_mesh()
+                        .x_desc(&self.x_label)
+                        .y_desc(&self.y_label)
+                        .x_label_formatter(&|v| fmt_tick(*v))
+                        .y_label_formatter(&|v| fmt_tick(*v))
+                        .label_style(("sans-serif", 12))
+                        .light_line_style(RGBColor(235, 235, 235))
+                        .draw()
+                        .map_err(|e| err(&e))?;
+                    for s in &self.series {
+                        let c = colour(s.color);
+                        let pts = points(s);
+                        chart
+                            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
+                            .map_err(|e| err(&e))?
+                            .label(&s.label)
+                            .legend(move |(x, y)| {
+                                PathElement::new(vec![(x, y), (x + 18, y)], c.stroke_width(2))
+                            });
+                        if s.markers {
+                            chart
+                                .draw_series(pts.iter().map(|&p| Circle::new(p, 3, c.filled())))
+                                .map_err(|e| err(&e))?;
+                        }
+                    }
+                    chart
+                        .configure_series_labels()
+                        .position(SeriesLabelPosition::UpperRight)
+                        .background_style(WHITE.mix(0.85))
+                        .border_style(BLACK)
+                        .label_font(("sans-serif", 12))
+                        .draw()
+                        .map_err(|e| err(&e))?;
+                }};
             }
-            for w2 in pts.windows(2) {
-                c.line(w2[0].0, w2[0].1, w2[1].0, w2[1].1, s.color);
+            let (x, y) = (xr.0..xr.1, yr.0..yr.1);
+            let log = |r: std::ops::Range<f64>| {
+                let keys = log_ticks(r.start, r.end);
+                r.log_scale().with_key_points(keys)
+            };
+            match (self.log_x, self.log_y) {
+                (false, false) => finish!(b.build_cartesian_2d(x, y)),
+                (true, false) => finish!(b.build_cartesian_2d(log(x), y)),
+                (false, true) => finish!(b.build_cartesian_2d(x, log(y))),
+                (true, true) => finish!(b.build_cartesian_2d(log(x), log(y))),
             }
+            root.present().map_err(|e| err(&e))?;
         }
-        c.text(left, 8, &self.title, 2, BLACK);
-        let xl = &self.x_label;
-        c.text(
-            left + w / 2 - Canvas::text_width(xl, 1) / 2,
-            top + h + 28,
-            xl,
-            1,
-            BLACK,
-        );
-        c.text(8, top - 16, &self.y_label, 1, BLACK);
-        // Legend, top right inside the frame.
-        for (k, s) in self.series.iter().enumerate() {
-            let y = top + 8 + 14 * k as i64;
-            let x = left + w - 10 - Canvas::text_width(&s.label, 1) - 20;
-            c.rect(x, y + 1, 12, 6, s.color);
-            c.text(x + 18, y, &s.label, 1, BLACK);
-        }
-        c
+        Ok(Canvas::from_rgb(w, h, &buf))
     }
 
     pub fn save(&self, path: &std::path::Path) -> Result<()> {
-        self.draw().save(path)
+        self.draw()?.save(path)
     }
 }
 

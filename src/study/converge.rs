@@ -303,7 +303,7 @@ impl Study {
             width: 640,
             height: 480,
         }
-        .draw();
+        .draw()?;
         let right = Plot {
             title: "error against cost".into(),
             x_label: "wall time (s)".into(),
@@ -314,7 +314,7 @@ impl Study {
             width: 640,
             height: 480,
         }
-        .draw();
+        .draw()?;
         crate::output::canvas::Canvas::side_by_side(&left, &right).save(path)
     }
 }

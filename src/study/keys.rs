@@ -145,8 +145,8 @@ fn word_set(kv: &str) -> Option<(&str, &str)> {
     word.then_some((k.trim(), v))
 }
 
-/// The case text with the word key `TABLE.KEY` set to the string `word` (created if the table
-/// is missing); the solver's own checks judge the word.
+/// The case text with the word key `TABLE.KEY` set to the string `word`, or the boolean for
+/// `true` and `false` (the table created if missing); the solver's own checks judge the word.
 pub fn set_word(text: &str, path: &str, word: &str) -> Result<String> {
     use toml_edit::{DocumentMut, Item, Table};
     let mut doc: DocumentMut = text
@@ -168,7 +168,13 @@ pub fn set_word(text: &str, path: &str, word: &str) -> Result<String> {
     let t = root[table]
         .as_table_like_mut()
         .ok_or_else(|| Error::invalid(path, format!("{table:?} is not a table")))?;
-    t.insert(key, toml_edit::value(word));
+    // true and false are TOML's booleans (output.slices=false), every other word a string.
+    let v = match word {
+        "true" => toml_edit::value(true),
+        "false" => toml_edit::value(false),
+        w => toml_edit::value(w),
+    };
+    t.insert(key, v);
     Ok(doc.to_string())
 }
 
@@ -238,5 +244,17 @@ mod tests {
         let s = set(T, "beam.speed", 0.01).unwrap();
         assert!(s.contains("speed = 0.01"));
         assert!(set(T, "nothere.x", 1.0).is_err());
+    }
+
+    #[test]
+    fn sets_words_and_booleans() {
+        let s = apply_sets(
+            T.to_owned(),
+            &["flow.model=metal".into(), "output.slices=false".into()],
+        )
+        .unwrap();
+        let v: toml::Table = s.parse().unwrap();
+        assert_eq!(v["flow"]["model"].as_str(), Some("metal"));
+        assert_eq!(v["output"]["slices"].as_bool(), Some(false));
     }
 }
