@@ -7,18 +7,12 @@
 #import index
 #import slice_sample
 
-@group(0) @binding(5) var<uniform> slice: SliceParams;
-@group(0) @binding(6) var<storage, read_write> pixels: array<SlicePixel>;
-
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let k = thread_index(gid, nwg);
-    let w = slice.size.x;
-    if (k >= w * slice.size.y) {
+    if (k >= pixel_count()) {
         return;
     }
-    let u = (f32(k % w) + 0.5) / f32(w);
-    let v = (f32(k / w) + 0.5) / f32(slice.size.y);
-    let x = slice.origin.xyz + u * slice.axis_u.xyz + v * slice.axis_v.xyz;
+    let x = pixel_point(k);
     pixels[k] = sample_at(x);
 }

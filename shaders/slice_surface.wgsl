@@ -1,6 +1,7 @@
 // The visible surface seen from above, for the top view and the height map: per pixel column
 // (x, y) = origin + u axis_u + v axis_v, the topmost point inside the material (occupancy
-// sum_j V_j W reaching 1/2) below the height origin.z, and the fields there. The column is
+// sum_j V_j W reaching 1/2) below the height origin.z, and the fields there; a column with no
+// surface reports the largest occupancy it met (below 1/2). The column is
 // marched down cell layer by cell layer, SAMPLES heights per layer from one pass over the
 // layer's neighbour cells (every particle loaded once per layer, not once per height); empty
 // layers cost only their cell ranges. The height is placed between the last empty and the first
@@ -11,19 +12,13 @@
 const SAMPLES: u32 = 8u;
 const INSIDE: f32 = 0.5;
 
-@group(0) @binding(5) var<uniform> slice: SliceParams;
-@group(0) @binding(6) var<storage, read_write> pixels: array<SlicePixel>;
-
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let k = thread_index(gid, nwg);
-    let w = slice.size.x;
-    if (k >= w * slice.size.y) {
+    if (k >= pixel_count()) {
         return;
     }
-    let u = (f32(k % w) + 0.5) / f32(w);
-    let v = (f32(k / w) + 0.5) / f32(slice.size.y);
-    let top = slice.origin.xyz + u * slice.axis_u.xyz + v * slice.axis_v.xyz;
+    let top = pixel_point(k);
     var none: SlicePixel;
     none.height = -1.0;
     if (any(top.xy < vec2<f32>(0.0)) || any(top.xy > params.length.xy)) {
@@ -38,6 +33,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     // the last sample above the surface: its height and occupancy
     var above_z = z_top;
     var above_occ = 0.0;
+    // the largest occupancy met on the way down: a column that finds no surface reports it, so
+    // that it falls smoothly through 1/2 across a side face and coarse columns interpolate
+    var most = 0.0;
     for (var cz = c.z; cz >= 0; cz = cz - 1) {
         c.z = cz;
         // the SAMPLES heights of this layer as two vec4s (low: n = 0..3, high: n = 4..7), and
@@ -109,7 +107,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             }
             above_z = z;
             above_occ = occ;
+            most = max(most, occ);
         }
     }
+    none.occupancy = most;
     pixels[k] = none;
 }

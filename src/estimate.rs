@@ -61,6 +61,17 @@ pub fn gpu_memory_bytes(case: &Case) -> u64 {
     n * per_particle + n * pairs * BYTES_PER_PAIR + cells * 4
 }
 
+/// Bytes the pictures hold while they are drawn (released after each set): the per-particle
+/// fields they average (16 B a particle) and the samples of the largest view (32 B a pixel, at
+/// most the whole picture).
+pub fn picture_bytes(case: &Case) -> u64 {
+    if !case.spec.output.slices {
+        return 0;
+    }
+    let w = case.spec.output.image_width as u64;
+    case.particles() * 16 + w * (w * 3 / 4) * 32
+}
+
 /// Refuses a case whose largest buffer (the neighbour list at its first capacity, else a
 /// per-particle array) passes what the adapter allows in one buffer, before anything is
 /// allocated: the sizes and the adapter's limit in the message (exit 4).

@@ -135,6 +135,16 @@ enum Command {
         /// Run only these parts: neighbours, heat, accuracy, flow (default: all)
         #[arg(long, value_delimiter = ',')]
         only: Option<Vec<String>>,
+        /// Instead: PySPH's dam_break_3d and ebweld's same case as whole runs, back to back
+        /// (PySPH is installed into target/pysph-venv by scripts/pysph_env.sh when missing)
+        #[arg(long)]
+        vs_pysph: bool,
+        /// --vs-pysph: the particle spacing (m)
+        #[arg(long, default_value_t = 0.02)]
+        dx: f64,
+        /// --vs-pysph: the simulated time (s)
+        #[arg(long, default_value_t = 0.01)]
+        time: f64,
     },
 }
 
@@ -223,10 +233,18 @@ fn run(cli: Cli) -> Result<(), Error> {
             &out,
         ),
         Command::Bench {
+            vs_pysph: true,
+            dx,
+            time,
+            json,
+            ..
+        } => cli::run::bench_vs_pysph(cli.adapter.as_deref(), dx, time, json),
+        Command::Bench {
             json,
             sizes,
             out,
             only,
+            ..
         } => bench(cli.adapter.as_deref(), json, sizes, &out, only),
     }
 }

@@ -1,6 +1,6 @@
 // Sampling the particle fields at a point for the pictures (slice.wgsl, slice_surface.wgsl).
 // Importing this file binds pos, vel, info and slice_fields (written by slice_fields.wgsl) at
-// group 0 bindings 1 to 4.
+// group 0 bindings 1 to 4, the picture's parameters at 5 and its pixels at 6.
 #import cells
 #import kernel
 #import flags
@@ -32,6 +32,20 @@ struct SlicePixel {
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 // per particle: temperature, liquid fraction, fusion margin, peak temperature
 @group(0) @binding(4) var<storage, read> slice_fields: array<vec4<f32>>;
+@group(0) @binding(5) var<uniform> slice: SliceParams;
+@group(0) @binding(6) var<storage, read_write> pixels: array<SlicePixel>;
+
+fn pixel_count() -> u32 {
+    return slice.size.x * slice.size.y;
+}
+
+// The point pixel k samples: origin + (i + 0.5) / W * axis_u + (j + 0.5) / H * axis_v.
+fn pixel_point(k: u32) -> vec3<f32> {
+    let w = slice.size.x;
+    let u = (f32(k % w) + 0.5) / f32(w);
+    let v = (f32(k / w) + 0.5) / f32(slice.size.y);
+    return slice.origin.xyz + u * slice.axis_u.xyz + v * slice.axis_v.xyz;
+}
 
 // The pixel from kernel-weighted sums: occupancy and the fields' weighted sums (Shepard).
 fn pixel_from(occupancy: f32, sums: vec4<f32>) -> SlicePixel {

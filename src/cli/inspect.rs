@@ -101,9 +101,14 @@ pub fn check(path: &str) -> Result<(), Error> {
         }
     }
     println!("  particles: {}", c.particles());
+    let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
+    let total = estimate::gpu_memory_bytes(&c);
     println!(
-        "  GPU memory estimate: {:.1} MiB",
-        estimate::gpu_memory_bytes(&c) as f64 / (1u64 << 20) as f64
+        "  GPU memory estimate: {:.1} MiB, {:.0} B per particle (per-particle arrays and their \
+         neighbour-list entries); while pictures are drawn up to {:.1} MiB more",
+        mib(total),
+        total as f64 / c.particles().max(1) as f64,
+        mib(estimate::picture_bytes(&c))
     );
     // Against the adapter a run would take, where there is one (`check` needs none).
     let adapters = ebweld::gpu::context::list_adapters();

@@ -56,6 +56,28 @@ pub fn run_case(
     Ok(())
 }
 
+/// `bench --vs-pysph`: the peer and ebweld on PySPH's 3D dam break, whole runs back to back.
+pub fn bench_vs_pysph(
+    adapter: Option<&str>,
+    dx: f64,
+    time: f64,
+    json: Option<String>,
+) -> Result<(), Error> {
+    if !(dx > 0.0 && time > 0.0) {
+        return Err(Error::invalid("--dx, --time", "must be > 0"));
+    }
+    let gpu = Gpu::open(adapter)?;
+    println!("adapter: {}", gpu.describe());
+    let progress = |s: &str| eprintln!("bench: {s}");
+    let c = ebweld::bench::vs_pysph::compare(&gpu, dx, time, &progress)?;
+    print!("{}", c.table());
+    if let Some(path) = json {
+        let text = serde_json::to_string_pretty(&c).map_err(|e| Error::Other(e.to_string()))?;
+        ebweld::output::write_atomic(std::path::Path::new(&path), text.as_bytes())?;
+    }
+    Ok(())
+}
+
 pub fn bench(
     adapter: Option<&str>,
     json: Option<String>,

@@ -37,6 +37,35 @@ pub struct SlicePixel {
     pub pad1: f32,
 }
 
+/// A pixel between four samples: the occupancy interpolated with the weights `w`; the fields
+/// from the corners inside the material (their weights renormalised), else the heaviest corner.
+fn bilinear(c: [SlicePixel; 4], w: [f32; 4]) -> SlicePixel {
+    let occupancy: f32 = (0..4).map(|k| w[k] * c[k].occupancy).sum();
+    let inside: f32 = (0..4).filter(|&k| c[k].inside()).map(|k| w[k]).sum();
+    let mut p = if inside > 0.0 {
+        let mix = |f: &dyn Fn(&SlicePixel) -> f32| -> f32 {
+            (0..4)
+                .filter(|&k| c[k].inside())
+                .map(|k| w[k] * f(&c[k]))
+                .sum::<f32>()
+                / inside
+        };
+        SlicePixel {
+            temperature: mix(&|p| p.temperature),
+            liquid_fraction: mix(&|p| p.liquid_fraction),
+            fusion_margin: mix(&|p| p.fusion_margin),
+            peak_temperature: mix(&|p| p.peak_temperature),
+            height: mix(&|p| p.height),
+            ..SlicePixel::default()
+        }
+    } else {
+        let k = (0..4).max_by(|&a, &b| w[a].total_cmp(&w[b])).unwrap();
+        c[k]
+    };
+    p.occupancy = occupancy;
+    p
+}
+
 /// A pixel is material where the kernel sum reaches this.
 pub const INSIDE: f32 = 0.5;
 
@@ -115,8 +144,9 @@ impl Sampler {
     }
 
     /// Samples `plane` on a w x h grid, row 0 at v = 0, from the `particles` in the pool.
-    /// The surface view marches every column down through the cells, so it is sampled no finer
-    /// than an eighth of the spacing `dx` and each sample repeated over the pixels it covers.
+    /// The surface view marches every column down through the cells, so its columns are no
+    /// closer than a quarter of the spacing `dx`; the pixels between them are interpolated
+    /// (bilinear in the occupancy, the fields from the corners inside the material).
     #[allow(clippy::too_many_arguments)]
     pub fn sample(
         &mut self,
@@ -129,27 +159,35 @@ impl Sampler {
         dx: f64,
     ) -> Vec<SlicePixel> {
         let pixel = plane.width() / w as f64;
-        let factor = match view {
+        let f = match view {
             View::Plane => 1,
-            View::SurfaceFromAbove => ((dx / 8.0 / pixel).floor() as u32).max(1),
+            View::SurfaceFromAbove => ((dx / 4.0 / pixel).floor() as u32).max(1),
         };
-        if factor == 1 {
+        if f == 1 {
             return self.sample_grid(gpu, pool, particles, plane, view, w, h);
         }
-        let (wc, hc) = (w.div_ceil(factor), h.div_ceil(factor));
-        // The coarse grid covers whole coarse pixels: its plane is stretched to match.
+        // Coarse sample (a, b) sits on the centre of fine pixel (a f, b f); one more row and
+        // column than needed so that every fine pixel has four corners.
+        let (wc, hc) = ((w - 1) / f + 2, (h - 1) / f + 2);
         let mut coarse = plane.clone();
-        let (su, sv) = (
-            (wc * factor) as f64 / w as f64,
-            (hc * factor) as f64 / h as f64,
-        );
-        coarse.u = plane.u.map(|a| a * su);
-        coarse.v = plane.v.map(|a| a * sv);
+        let (fu, fv) = (f as f64 / w as f64, f as f64 / h as f64);
+        for a in 0..3 {
+            coarse.origin[a] +=
+                (0.5 - 0.5 * f as f64) * (plane.u[a] / w as f64 + plane.v[a] / h as f64);
+            coarse.u[a] = plane.u[a] * fu * wc as f64;
+            coarse.v[a] = plane.v[a] * fv * hc as f64;
+        }
         let px = self.sample_grid(gpu, pool, particles, &coarse, view, wc, hc);
         let mut out = Vec::with_capacity((w * h) as usize);
         for j in 0..h {
             for i in 0..w {
-                out.push(px[((j / factor) * wc + i / factor) as usize]);
+                let (a, b) = (i / f, j / f);
+                let (s, t) = ((i % f) as f32 / f as f32, (j % f) as f32 / f as f32);
+                let at = |da: u32, db: u32| px[((b + db) * wc + a + da) as usize];
+                out.push(bilinear(
+                    [at(0, 0), at(1, 0), at(0, 1), at(1, 1)],
+                    [(1.0 - s) * (1.0 - t), s * (1.0 - t), (1.0 - s) * t, s * t],
+                ));
             }
         }
         out
@@ -221,6 +259,16 @@ impl Sampler {
             }
         }
         px
+    }
+
+    /// Frees the pixel samples and the per-particle fields until the next picture (they are
+    /// needed a few times per run; the memory estimate counts them apart).
+    pub fn release(&mut self, gpu: &Gpu) {
+        self.pixels = buffer::storage_zeroed(gpu, "slice pixels", 32);
+        self.fields = buffer::storage_zeroed(gpu, "slice fields", 16);
+        self.capacity = 0;
+        self.particles = 0;
+        self.bindings = None;
     }
 
     /// Forget bindings (the particle arrays were reallocated).

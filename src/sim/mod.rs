@@ -354,6 +354,11 @@ impl Simulation {
         self.heat.read_sim(gpu)
     }
 
+    /// Frees what the pictures held (after a set of them).
+    pub fn release_pictures(&mut self, gpu: &Gpu) {
+        self.sampler.release(gpu);
+    }
+
     /// Samples the fields on a plane, or the surface seen from above it (w x h pixels).
     pub fn sample_plane(
         &mut self,

@@ -251,6 +251,7 @@ fn pictures_at(
             _ => {}
         }
     }
+    sim.release_pictures(gpu);
     Ok(out)
 }
 

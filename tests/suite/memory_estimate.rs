@@ -1,5 +1,6 @@
 //! `ebweld check`'s GPU memory estimate against what a run allocates: the storage buffers a
-//! simulation holds after its first steps (lists built, flow state made where the melt flows).
+//! simulation holds after its first steps (lists built, flow state made where the melt flows)
+//! and a set of pictures (which free what they held).
 
 use crate::common;
 use ebweld::case;
@@ -12,6 +13,8 @@ fn allocated_against_estimate(path: &str, t: f64) -> f64 {
     let estimate = ebweld::estimate::gpu_memory_bytes(&c) as f64;
     let mut sim = Simulation::new(&gpu, c).unwrap();
     sim.advance_to(&gpu, t, None, &mut |_| {}).unwrap();
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("memory_pictures");
+    ebweld::sim::outputs::pictures(&gpu, &mut sim, &dir, "").unwrap();
     let held = gpu.storage_bytes();
     let total: u64 = held.iter().map(|(_, b)| b).sum();
     let mut big: Vec<_> = held.iter().filter(|(_, b)| *b * 200 > total).collect();
@@ -42,7 +45,7 @@ fn memory_estimate_matches_the_allocations() {
     .collect();
     for (path, rel) in off {
         assert!(
-            rel.abs() <= 0.15,
+            rel.abs() <= 0.05,
             "{path}: estimate off by {:.1}%",
             rel * 100.0
         );

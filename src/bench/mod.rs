@@ -1,6 +1,8 @@
 //! `ebweld bench`: how fast the kernels run on this adapter. Timings are wall-clock around a
 //! submitted and finished piece of GPU work (after a warm-up run), the best of a few repeats.
 
+pub mod vs_pysph;
+
 use crate::gpu::{buffer, Gpu, Recorder};
 use crate::neighbours::{Grid, Neighbours};
 use crate::sph::density::DensitySum;
