@@ -21,6 +21,9 @@ pub struct Comparison {
     pub ebweld_wall_s: f64,
     pub ebweld_particles: u32,
     pub ebweld_steps: u64,
+    pub ebweld_rebuilds: u64,
+    /// of a separate start: making the simulation (particles, pipelines, first lists) (s)
+    pub ebweld_setup_s: f64,
     /// ebweld's simulated seconds per wall second over PySPH's
     pub speedup: f64,
 }
@@ -32,8 +35,9 @@ impl Comparison {
             "3D dam break (PySPH dam_break_3d geometry), dx = {} m, {} s simulated, {} threads for PySPH\n\
              {:<10} {:>10} {:>22}\n\
              {:<10} {:>10.2} {:>22.3e}\n\
-             {:<10} {:>10.2} {:>22.3e}   ({} particles, {} flow steps)\n\
-             ebweld / PySPH: {:.2}x in simulated seconds per wall second\n",
+             {:<10} {:>10.2} {:>22.3e}   ({} particles, {} flow steps, {} list rebuilds)\n\
+             ebweld / PySPH: {:.2}x in simulated seconds per wall second; ebweld's start alone \
+             (particles, pipelines, first lists) takes {:.2} s\n",
             self.dx_m,
             self.sim_time_s,
             self.threads,
@@ -48,7 +52,9 @@ impl Comparison {
             rate(self.ebweld_wall_s),
             self.ebweld_particles,
             self.ebweld_steps,
-            self.speedup
+            self.ebweld_rebuilds,
+            self.speedup,
+            self.ebweld_setup_s
         )
     }
 }
@@ -114,8 +120,19 @@ pub fn compare(gpu: &Gpu, dx: f64, end: f64, progress: &dyn Fn(&str)) -> Result<
     progress(&format!("PySPH dam_break_3d, dx = {dx} m, to t = {end} s"));
     let pysph_wall = run_pysph(&exe, dx, end, threads, &scratch.join("pysph"))?;
     progress(&format!("ebweld, the same case, to t = {end} s"));
-    let text = crate::validation::dambreak3d::case_text(dx, end) + "\n[output]\nslices = false\n";
+    // As PySPH's --disable-output: no pictures, no frames or checkpoints on the way (the
+    // summary and the series at the end only).
+    let text = crate::validation::dambreak3d::case_text(dx, end)
+        + &format!(
+            "\n[output]\nslices = false\ninterval = {end}\ncheckpoint_interval = {}\n\
+             checkpoint_wall_minutes = 0.0\n",
+            10.0 * end
+        );
     let case = crate::case::from_str(&text, "dam break 3D (vs PySPH)")?;
+    // What the start costs, apart (a second start, not part of the timed run).
+    let t = Instant::now();
+    drop(crate::sim::Simulation::new(gpu, case.clone())?);
+    let setup = t.elapsed().as_secs_f64();
     let opts = crate::sim::run::RunOptions {
         out: scratch.join("ebweld"),
         resume: false,
@@ -134,6 +151,8 @@ pub fn compare(gpu: &Gpu, dx: f64, end: f64, progress: &dyn Fn(&str)) -> Result<
         ebweld_wall_s: ebweld_wall,
         ebweld_particles: s.particles,
         ebweld_steps: s.steps,
+        ebweld_rebuilds: s.flow.as_ref().map_or(0, |f| f.neighbour_rebuilds),
+        ebweld_setup_s: setup,
         speedup: pysph_wall / ebweld_wall,
     })
 }
