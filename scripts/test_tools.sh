@@ -22,10 +22,22 @@ fi
 
 EBWELD_PYENV="$PWD/target/pyenv"
 if [ ! -x "$EBWELD_PYENV/bin/python" ] || ! "$EBWELD_PYENV/bin/python" -c "import meshio" 2>/dev/null; then
-    command -v python3 >/dev/null 2>&1 || die "the VTK read-back test needs python3 (Debian: python3 python3-venv)"
     echo "setup: installing meshio into $EBWELD_PYENV for the VTK read-back test" >&2
-    python3 -m venv "$EBWELD_PYENV" \
-        || die "python3 -m venv failed (Debian: sudo apt-get install python3-venv)"
+    rm -rf "$EBWELD_PYENV"
+    if ! { command -v python3 >/dev/null 2>&1 && python3 -m venv "$EBWELD_PYENV" >/dev/null 2>&1; }; then
+        # Debian ships venv apart from python3.
+        command -v apt-get >/dev/null 2>&1 \
+            || die "the VTK read-back test needs python3 with its venv module"
+        SUDO=""
+        [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+        export DEBIAN_FRONTEND=noninteractive
+        $SUDO apt-get install -y -q python3 python3-venv >/dev/null 2>&1 || {
+            $SUDO apt-get update -q >/dev/null 2>&1 || true
+            $SUDO apt-get install -y -q python3 python3-venv >/dev/null
+        } || die "could not install python3-venv; install it by hand (sudo apt-get install python3-venv)"
+        rm -rf "$EBWELD_PYENV"
+        /usr/bin/python3 -m venv "$EBWELD_PYENV" || die "python3 -m venv failed"
+    fi
     "$EBWELD_PYENV/bin/pip" install -q meshio numpy >/dev/null \
         || die "could not install meshio and numpy into $EBWELD_PYENV (pip needs the network once)"
 fi
