@@ -1,6 +1,7 @@
 //! Studies over a case: process maps (`sweep`) and regime tuning (`tune`).
 
 pub mod converge;
+mod converge_report;
 pub mod grid;
 pub mod heatmap;
 pub mod keys;
