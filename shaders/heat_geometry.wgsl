@@ -19,6 +19,7 @@
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read> corr: array<vec4<f32>>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(6) var<storage, read> corr_cross: array<vec2<f32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 @group(1) @binding(2) var<storage, read_write> geo: array<f32>;
 
@@ -50,8 +51,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let pi = pos[i];
     // V_i (-W'/r), grouped so that no partial product underflows f32 at micrometre spacings.
     let vi = pi.w / vel[i].w;
-    let ai0 = corr[2u * i];
-    let ai1 = corr[2u * i + 1u];
+    let ai0 = corr[i];
+    let ai1 = corr_cross[i];
     let fixed_i = has(info[i], FIXED);
     let changed_i = FULL || moved_near(info[i]);
     for (var k = a; k < b; k = k + 1u) {
@@ -67,7 +68,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         let len = length(r);
         let dir = r / len;
         let cf = clamp(0.5 * (directional(ai0, ai1, dir)
-                              + directional(corr[2u * j], corr[2u * j + 1u], dir)),
+                              + directional(corr[j], corr_cross[j], dir)),
                        0.0, MAX_PAIR_FACTOR);
         let vj = pj.w / vel[j].w;
         var g = -2.0 * (vi * kernel_dw(len) / len) * vj * cf;

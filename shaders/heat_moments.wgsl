@@ -4,7 +4,8 @@
 // tensor A_i chosen so that the particle's second moment, sum_j V_j (-F_ij) r r^T (e.A_i.e),
 // equals the identity (F = W'/r). A is found from a 6x6 system of fourth moments; where that
 // system is singular (too few neighbours) A stays the identity, i.e. no correction.
-// corr[2i] = (Axx, Ayy, Azz, Axy), corr[2i+1] = (Axz, Ayz, 0, 0).
+// corr[i] = (Axx, Ayy, Azz, Axy), corr_cross[i] = (Axz, Ayz): two arrays, so that no
+// per-particle binding is wider than 16 bytes (the limit allows twice the particles).
 // FULL = false: only where the melt moves (moving particles and the solids beside them) may a
 // neighbourhood have changed since the last pass; the rest keep their tensors.
 #import index
@@ -18,6 +19,7 @@
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(5) var<storage, read_write> corr: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read_write> corr_cross: array<vec2<f32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 override FULL: bool = true;
@@ -36,8 +38,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     if (!FULL && !moved_near(info[i])) {
         return;
     }
-    corr[2u * i] = vec4<f32>(1.0, 1.0, 1.0, 0.0);
-    corr[2u * i + 1u] = vec4<f32>(0.0);
+    corr[i] = vec4<f32>(1.0, 1.0, 1.0, 0.0);
+    corr_cross[i] = vec2<f32>(0.0);
     if (has(info[i], REMOVED)) {
         return;
     }
@@ -118,6 +120,6 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         }
         x[c] = s / m[6u * c + c];
     }
-    corr[2u * i] = vec4<f32>(x[0], x[1], x[2], x[3]);
-    corr[2u * i + 1u] = vec4<f32>(x[4], x[5], 0.0, 0.0);
+    corr[i] = vec4<f32>(x[0], x[1], x[2], x[3]);
+    corr_cross[i] = vec2<f32>(x[4], x[5]);
 }

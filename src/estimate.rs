@@ -26,11 +26,11 @@ pub fn lattice_neighbours(h_over_dx: f64) -> u64 {
 }
 
 /// Bytes per particle of the storage every run holds: the particle state (pos, vel, thermal 16
-/// each; enthalpy, exchange 8; enthalpy0, info, peak, id, rho_ref, dh_prev 4; corr 32), the
+/// each; enthalpy, exchange 8; enthalpy0, info, peak, id, rho_ref, dh_prev 4; the correction 16 + 8), the
 /// heat solver (five CG vectors and the beam share 4 each, the system 16) and the cell sort and
 /// list (cell, rank, permutation, list offset 4 each, sort scratch 16). The `memory_estimate`
 /// test holds these to what the allocations make.
-const BYTES_PER_PARTICLE: u64 = 3 * 16 + 2 * 8 + 6 * 4 + 32 + 6 * 4 + 16 + 4 * 4 + 16;
+const BYTES_PER_PARTICLE: u64 = 3 * 16 + 2 * 8 + 6 * 4 + 24 + 6 * 4 + 16 + 4 * 4 + 16;
 /// With melt flow: acceleration, its predictor copy, the predictor's velocity and position, the
 /// positions at the last list build (16 each), pressure and sound speed (8), the mobile and
 /// wall marks and index lists (4 each).
@@ -72,25 +72,33 @@ pub fn picture_bytes(case: &Case) -> u64 {
     case.particles() * 16 + w * (w * 3 / 4) * 32
 }
 
-/// Refuses a case whose largest buffer (the neighbour list at its first capacity, else a
-/// per-particle array) passes what the adapter allows in one buffer, before anything is
-/// allocated: the sizes and the adapter's limit in the message (exit 4).
+/// Widest per-particle array (bytes a particle): every such array is bound whole, so the
+/// particle count is what one binding of this width allows. The neighbour list and the
+/// per-pair arrays are paged (neighbours/list.rs) and have no such bound.
+pub const WIDEST_PER_PARTICLE: u64 = 16;
+
+/// Refuses a case whose per-particle arrays pass what the adapter binds or holds in one buffer,
+/// before anything is allocated: the sizes, the adapter's limit and the particle count it
+/// allows in the message (exit 4).
 pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     let n = case.particles();
-    let pairs = crate::neighbours::list_entries_per_particle(case.list_radius(), case.h) as u64;
     let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
-    for (what, bytes) in [
-        ("the neighbour list", n * pairs * 4),
-        ("the free-surface correction (32 B a particle)", n * 32),
-        ("a 16-byte per-particle array", n * 16),
-    ] {
-        if bytes > limits.max_buffer_size {
-            return Err(crate::Error::Gpu(format!(
-                "{n} particles need {what} of {:.1} MiB in one buffer; this adapter allows {:.1} MiB (max_buffer_size): a coarser numerics.dx, a smaller domain or an adapter with larger buffers",
-                mib(bytes),
-                mib(limits.max_buffer_size)
-            )));
-        }
+    let bytes = n * WIDEST_PER_PARTICLE;
+    let (limit, name) = if limits.max_storage_buffer_binding_size <= limits.max_buffer_size {
+        (
+            limits.max_storage_buffer_binding_size,
+            "max_storage_buffer_binding_size",
+        )
+    } else {
+        (limits.max_buffer_size, "max_buffer_size")
+    };
+    if bytes > limit {
+        return Err(crate::Error::Gpu(format!(
+            "{n} particles need per-particle arrays of {:.1} MiB ({WIDEST_PER_PARTICLE} B a particle) bound whole; this adapter binds {:.1} MiB ({name}): at most {} particles. A coarser numerics.dx, a smaller domain or an adapter with larger bindings",
+            mib(bytes),
+            mib(limit),
+            limit / WIDEST_PER_PARTICLE
+        )));
     }
     Ok(())
 }
@@ -174,17 +182,23 @@ pub fn flow_dt(case: &Case) -> f64 {
 #[cfg(test)]
 mod tests {
     #[test]
-    fn a_case_past_the_adapters_largest_buffer_is_refused_with_its_sizes() {
+    fn a_case_past_the_adapters_binding_is_refused_with_its_sizes() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
         let c =
             crate::case::load(&root.join("cases/iron_nogap_ci.toml").to_string_lossy()).unwrap();
         let mut limits = wgpu::Limits::default();
         assert!(super::check_fits(&c, &limits).is_ok());
-        limits.max_buffer_size = 64 << 10;
+        // Exactly what the widest per-particle array needs passes; a word less is refused.
+        let need = c.particles() * super::WIDEST_PER_PARTICLE;
+        limits.max_storage_buffer_binding_size = need;
+        assert!(super::check_fits(&c, &limits).is_ok());
+        limits.max_storage_buffer_binding_size = need - 4;
         let e = super::check_fits(&c, &limits).unwrap_err();
         println!("{e}");
         assert_eq!(e.exit_code(), 4);
-        assert!(e.to_string().contains("neighbour list") && e.to_string().contains("0.1 MiB"));
+        let most = format!("at most {} particles", (need - 4) / 16);
+        assert!(e.to_string().contains("max_storage_buffer_binding_size"));
+        assert!(e.to_string().contains(&most), "{e}");
     }
 
     #[test]

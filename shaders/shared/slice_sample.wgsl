@@ -9,7 +9,8 @@ struct SliceParams {
     origin: vec4<f32>,
     axis_u: vec4<f32>,
     axis_v: vec4<f32>,
-    // x: width, y: height (pixels)
+    // x: width, y: height of the whole grid (pixels); z: its first row sampled now, w: the
+    // rows sampled now (a band, when the grid is larger than one binding)
     size: vec4<u32>,
 }
 
@@ -35,15 +36,16 @@ struct SlicePixel {
 @group(0) @binding(5) var<uniform> slice: SliceParams;
 @group(0) @binding(6) var<storage, read_write> pixels: array<SlicePixel>;
 
+// Pixels of the band sampled now; pixel k of the band is pixel k + size.z * size.x of the grid.
 fn pixel_count() -> u32 {
-    return slice.size.x * slice.size.y;
+    return slice.size.x * slice.size.w;
 }
 
 // The point pixel k samples: origin + (i + 0.5) / W * axis_u + (j + 0.5) / H * axis_v.
 fn pixel_point(k: u32) -> vec3<f32> {
     let w = slice.size.x;
     let u = (f32(k % w) + 0.5) / f32(w);
-    let v = (f32(k / w) + 0.5) / f32(slice.size.y);
+    let v = (f32(k / w + slice.size.z) + 0.5) / f32(slice.size.y);
     return slice.origin.xyz + u * slice.axis_u.xyz + v * slice.axis_v.xyz;
 }
 

@@ -113,15 +113,23 @@ pub fn check(path: &str) -> Result<(), Error> {
     // Against the adapter a run would take, where there is one (`check` needs none).
     let adapters = ebweld::gpu::context::list_adapters();
     if let Some(a) = adapters.first() {
-        let limits = wgpu::Limits {
+        let mut limits = wgpu::Limits {
             max_buffer_size: a.max_buffer_size,
+            max_storage_buffer_binding_size: a.max_storage_buffer_binding_size,
             ..wgpu::Limits::default()
         };
+        if let Ok(spec) = std::env::var(ebweld::gpu::context::LIMITS_ENV) {
+            ebweld::gpu::context::lower_limits(&mut limits, &spec)?;
+        }
         estimate::check_fits(&c, &limits)?;
+        let bind = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
         println!(
-            "  fits {}: its largest buffer is {} MiB",
+            "  fits {}: it binds {:.1} MiB in one array, so up to {} particles (the neighbour list is paged)",
             a.name,
-            a.max_buffer_size >> 20
+            mib(bind),
+            bind / estimate::WIDEST_PER_PARTICLE
         );
     }
     let p = &c.spec.physics;

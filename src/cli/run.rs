@@ -41,6 +41,9 @@ pub fn run_case(
             c.particles(),
             gpu.describe()
         );
+        if gpu.lowered {
+            eprintln!("device limits: {}", gpu.describe_limits());
+        }
     }
     let opts = ebweld::sim::run::RunOptions {
         out: out.clone().into(),

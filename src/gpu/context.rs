@@ -13,12 +13,56 @@ use std::rc::Rc;
 /// The environment variable that selects an adapter by a substring of its name.
 pub const ADAPTER_ENV: &str = "EBWELD_ADAPTER";
 
+/// The developer switch that lowers the device's buffer limits below the adapter's, e.g.
+/// `EBWELD_LIMITS=binding=32KiB,buffer=64KiB`: every chunked and paged path then runs on a
+/// small case (tests/suite/limits.rs). wgpu enforces the lowered limits like real ones.
+pub const LIMITS_ENV: &str = "EBWELD_LIMITS";
+
+/// `binding=SIZE,buffer=SIZE` (either may be left out; SIZE in bytes, or with K, KiB, M, MiB,
+/// G, GiB) applied to `limits`; only lowers them.
+pub fn lower_limits(limits: &mut wgpu::Limits, spec: &str) -> Result<()> {
+    let bad = |why: String| Error::Gpu(format!("{LIMITS_ENV}={spec:?}: {why}"));
+    for part in spec.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+        let (key, value) = part
+            .split_once('=')
+            .ok_or_else(|| bad(format!("{part:?} is not KEY=SIZE")))?;
+        let value = value.trim();
+        let digits = value.trim_end_matches(|c: char| c.is_ascii_alphabetic());
+        let scale: u64 = match &value[digits.len()..] {
+            "" | "B" => 1,
+            "K" | "KiB" => 1 << 10,
+            "M" | "MiB" => 1 << 20,
+            "G" | "GiB" => 1 << 30,
+            other => return Err(bad(format!("unknown unit {other:?} (B, KiB, MiB, GiB)"))),
+        };
+        let bytes = digits
+            .parse::<u64>()
+            .map_err(|_| bad(format!("{value:?} is not a size")))?
+            * scale;
+        // A picture row (32 B a pixel) must fit one binding.
+        if bytes < 32 << 10 {
+            return Err(bad(format!("{key} = {bytes} B is below 32 KiB")));
+        }
+        match key.trim() {
+            "binding" => {
+                limits.max_storage_buffer_binding_size =
+                    limits.max_storage_buffer_binding_size.min(bytes)
+            }
+            "buffer" => limits.max_buffer_size = limits.max_buffer_size.min(bytes),
+            other => return Err(bad(format!("unknown limit {other:?} (binding, buffer)"))),
+        }
+    }
+    Ok(())
+}
+
 /// One wgpu device with what the rest of the program needs to know about it.
 pub struct Gpu {
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
     pub info: wgpu::AdapterInfo,
     pub limits: wgpu::Limits,
+    /// the limits were lowered by `EBWELD_LIMITS`
+    pub lowered: bool,
     /// Timestamp queries at pass boundaries are available.
     pub timestamps: bool,
     kernels: RefCell<HashMap<String, Rc<Kernel>>>,
@@ -127,6 +171,12 @@ impl Gpu {
     /// Opens the adapter named by `wanted` (a case-insensitive substring of the adapter name),
     /// else by `EBWELD_ADAPTER`, else the best one.
     pub fn open(wanted: Option<&str>) -> Result<Gpu> {
+        let lowered = std::env::var(LIMITS_ENV).ok().filter(|s| !s.is_empty());
+        Self::open_with_limits(wanted, lowered.as_deref())
+    }
+
+    /// As `open`, the buffer limits lowered by `lowered` (the form of `EBWELD_LIMITS`).
+    pub fn open_with_limits(wanted: Option<&str>, lowered: Option<&str>) -> Result<Gpu> {
         let env = std::env::var(ADAPTER_ENV).ok().filter(|s| !s.is_empty());
         let wanted = wanted.map(str::to_owned).or(env);
         let adapters = all_adapters();
@@ -150,13 +200,16 @@ impl Gpu {
             }
             None => adapters.into_iter().next().unwrap(),
         };
-        Self::from_adapter(adapter)
+        Self::from_adapter(adapter, lowered)
     }
 
-    fn from_adapter(adapter: wgpu::Adapter) -> Result<Gpu> {
+    fn from_adapter(adapter: wgpu::Adapter, lowered: Option<&str>) -> Result<Gpu> {
         let info = adapter.get_info();
         // Ask for the adapter's own limits: a real GPU gets its large buffers.
-        let limits = adapter.limits();
+        let mut limits = adapter.limits();
+        if let Some(spec) = lowered {
+            lower_limits(&mut limits, spec)?;
+        }
         let timestamps = adapter.features().contains(wgpu::Features::TIMESTAMP_QUERY);
         let mut features = wgpu::Features::empty();
         if timestamps {
@@ -190,6 +243,7 @@ impl Gpu {
             queue,
             info,
             limits,
+            lowered: lowered.is_some(),
             timestamps,
             kernels: RefCell::default(),
             storage: RefCell::default(),
@@ -202,6 +256,22 @@ impl Gpu {
         format!(
             "{} ({:?}, {:?})",
             self.info.name, self.info.backend, self.info.device_type
+        )
+    }
+
+    /// The buffer limits in force, for reports: "binding 128.0 MiB, buffer 256.0 MiB" (and
+    /// "lowered by EBWELD_LIMITS" where they were).
+    pub fn describe_limits(&self) -> String {
+        let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
+        format!(
+            "storage binding {:.3} MiB, buffer {:.3} MiB{}",
+            mib(self.limits.max_storage_buffer_binding_size),
+            mib(self.limits.max_buffer_size),
+            if self.lowered {
+                format!(" (lowered by {LIMITS_ENV})")
+            } else {
+                String::new()
+            }
         )
     }
 
@@ -219,6 +289,11 @@ impl Gpu {
     /// Waits until all submitted work is done.
     pub(crate) fn note_storage(&self, label: &str, bytes: u64) {
         self.storage.borrow_mut().insert(label.to_owned(), bytes);
+    }
+
+    /// A buffer noted under `label` was dropped and not remade.
+    pub(crate) fn forget_storage(&self, label: &str) {
+        self.storage.borrow_mut().remove(label);
     }
 
     /// Bytes of storage buffers now held, by label (see the field).
@@ -266,5 +341,27 @@ impl Gpu {
 
     pub fn wait(&self) {
         let _ = self.device.poll(wgpu::PollType::wait_indefinitely());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::lower_limits;
+
+    #[test]
+    fn limits_are_lowered_never_raised() {
+        let mut l = wgpu::Limits::default();
+        let (bind, buf) = (l.max_storage_buffer_binding_size, l.max_buffer_size);
+        lower_limits(&mut l, "binding=32KiB, buffer=1M").unwrap();
+        assert_eq!(l.max_storage_buffer_binding_size, 32 << 10);
+        assert_eq!(l.max_buffer_size, 1 << 20);
+        let mut l = wgpu::Limits::default();
+        lower_limits(&mut l, "binding=64GiB,buffer=70000000000").unwrap();
+        assert_eq!((l.max_storage_buffer_binding_size, l.max_buffer_size), (bind, buf));
+        for bad in ["binding=1K", "binding=32 KB", "stack=1M", "binding"] {
+            let e = lower_limits(&mut wgpu::Limits::default(), bad).unwrap_err();
+            println!("{bad:?}: {e}");
+            assert!(e.to_string().contains("EBWELD_LIMITS"));
+        }
     }
 }

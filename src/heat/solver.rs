@@ -12,7 +12,7 @@ use super::params::{body_boxes, heat_params};
 use super::{StepStats, PASS_TOLERANCE_K};
 use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
-use crate::neighbours::{list::PairBindings, Neighbours};
+use crate::neighbours::{list::PairArray, list::PairBindings, Neighbours};
 use crate::shared_constants::{Ledger, Mode, PerMode, SolveReduce};
 use crate::state::{ParticleState, SimState};
 use bytemuck::bytes_of;
@@ -109,9 +109,10 @@ pub struct HeatSolver {
     pub guard: wgpu::Buffer,
     /// the beam's share of each particle this step (kg; beam_share.wgsl)
     pub beam_share: wgpu::Buffer,
-    coef: wgpu::Buffer,
+    /// each pair's conductance this pass (see heat_coefficients.wgsl)
+    coef: PairArray,
     /// geometric part of each pair's conductance (see heat_geometry.wgsl)
-    geo: wgpu::Buffer,
+    geo: PairArray,
     k: Kernels,
     b: Option<Bound>,
     solver_staging: Staging,
@@ -175,8 +176,8 @@ impl HeatSolver {
             system: buffer::storage_zeroed(gpu, "heat system", n as u64 * 16),
             guard: buffer::storage_init(gpu, "heat guard", &[u32::MAX]),
             beam_share: vec("beam share"),
-            coef: buffer::storage_zeroed(gpu, "heat coef", 4),
-            geo: buffer::storage_zeroed(gpu, "heat geo", 4),
+            coef: PairArray::new(gpu, "heat coef", 4),
+            geo: PairArray::new(gpu, "heat geo", 4),
             k,
             b: None,
             solver_staging: Staging::new(gpu, std::mem::size_of::<Solver>() as u64),
@@ -220,6 +221,7 @@ impl HeatSolver {
             ("thermal", (&st.thermal).into()),
             ("peak", (&st.peak).into()),
             ("corr", (&st.corr).into()),
+            ("corr_cross", (&st.corr_cross).into()),
             ("exchange", (&st.exchange).into()),
             ("dh_prev", (&st.dh_prev).into()),
         ]
@@ -232,15 +234,12 @@ impl HeatSolver {
                 return;
             }
         }
-        let cap = nb.list.capacity();
-        if self.coef.size() < cap * 4 {
-            self.coef = buffer::storage_zeroed(gpu, "heat coef", cap * 4);
-            self.geo = buffer::storage_zeroed(gpu, "heat geo", cap * 4);
-        }
+        self.coef.fit(gpu, &nb.list);
+        self.geo.fit(gpu, &nb.list);
         let pool = self.pool(st, nb);
         let k = &self.k;
         let one = |kern: &Kernel| kern.bind(gpu, &pool);
-        let per_pair = [("coef", &self.coef, 4u64), ("geo", &self.geo, 4u64)];
+        let per_pair = [("coef", &self.coef), ("geo", &self.geo)];
         let b = Bound {
             state: one(&k.state),
             beam_share: one(&k.beam_share),

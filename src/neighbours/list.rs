@@ -1,6 +1,8 @@
 //! Neighbour lists in CSR form: `offsets[i] .. offsets[i + 1]` index the entries of particle i in
 //! `list`. Built by a counting pass, a scan of the counts, and a filling pass. A list longer than
-//! one storage binding allows is used in chunks of particles.
+//! one storage binding allows is split in chunks of particles, each on its own page (buffer), so
+//! that no buffer passes the adapter's largest either; per-pair arrays (`PairArray`) have the
+//! same pages.
 
 use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder, Res};
 use std::rc::Rc;
@@ -12,12 +14,15 @@ pub enum Subset<'a> {
     Indices(&'a [u32]),
 }
 
-/// Particles `first .. first + count`, whose entries lie in `base .. base + entries`.
+/// Particles `first .. first + count`, whose entries `base .. base + entries` lie on page
+/// `page`, from its entry `offset`.
 pub struct Chunk {
     pub first: u32,
     pub count: u32,
     pub base: u64,
     pub entries: u64,
+    pub page: usize,
+    pub offset: u64,
     uniform: wgpu::Buffer,
 }
 
@@ -30,13 +35,75 @@ struct ChunkParams {
     _pad: u32,
 }
 
+/// Largest bytes per entry of a per-pair array: pages are sized so that such an array's page
+/// fits one buffer.
+pub const MAX_PAIR_BYTES: u64 = 4;
+
+/// One buffer of list entries.
+struct Page {
+    buf: wgpu::Buffer,
+    /// entries it holds
+    capacity: u64,
+}
+
+fn page_label(base: &str, k: usize) -> String {
+    if k == 0 {
+        base.to_owned()
+    } else {
+        format!("{base} page {k}")
+    }
+}
+
+/// A per-pair array (one value per list entry) on the same pages as the list.
+pub struct PairArray {
+    label: String,
+    bytes_per_entry: u64,
+    pages: Vec<wgpu::Buffer>,
+}
+
+impl PairArray {
+    pub fn new(gpu: &Gpu, label: &str, bytes_per_entry: u64) -> PairArray {
+        assert!(bytes_per_entry <= MAX_PAIR_BYTES && bytes_per_entry.is_multiple_of(4));
+        PairArray {
+            label: label.to_owned(),
+            bytes_per_entry,
+            pages: vec![buffer::storage_zeroed(gpu, label, bytes_per_entry)],
+        }
+    }
+
+    /// Gives every page of `list` a page here at least as large; true when any was remade
+    /// (its values are then undefined).
+    pub fn fit(&mut self, gpu: &Gpu, list: &NeighbourList) -> bool {
+        let mut changed = false;
+        for (k, p) in list.pages.iter().enumerate() {
+            let bytes = p.capacity * self.bytes_per_entry;
+            if k >= self.pages.len() || self.pages[k].size() < bytes {
+                let b = buffer::storage_zeroed(gpu, &page_label(&self.label, k), bytes);
+                if k < self.pages.len() {
+                    self.pages[k] = b;
+                } else {
+                    self.pages.push(b);
+                }
+                changed = true;
+            }
+        }
+        for k in list.pages.len()..self.pages.len() {
+            gpu.forget_storage(&page_label(&self.label, k));
+        }
+        self.pages.truncate(list.pages.len());
+        changed
+    }
+}
+
 pub struct NeighbourList {
     n: u32,
     pub offsets: wgpu::Buffer,
-    pub list: wgpu::Buffer,
-    capacity: u64,
+    /// One page while the list fits one binding (it then binds whole, valid from build to
+    /// build); else one page per chunk.
+    pages: Vec<Page>,
     pub chunks: Vec<Chunk>,
-    /// Increases whenever `list` is reallocated: bindings made before are stale.
+    /// Increases whenever a page is remade or the chunks change: bindings made before are
+    /// stale.
     pub generation: u64,
     /// Entries in the list after the last build.
     pub entries: u64,
@@ -65,15 +132,6 @@ impl PairBindings {
     pub fn is_stale(&self, list: &NeighbourList) -> bool {
         self.generation != list.generation
     }
-    /// Dispatches a reduction kernel once per chunk (RWG * RSPAN particles a workgroup).
-    pub fn record_reduce(&self, rec: &mut Recorder, kernel: &Kernel) {
-        for (b, count) in &self.per_chunk {
-            if *count > 0 {
-                rec.dispatch_reduce(kernel, b, *count);
-            }
-        }
-    }
-
     /// Dispatches `kernel` once per chunk, one thread per particle.
     pub fn record(&self, rec: &mut Recorder, kernel: &Kernel) {
         for (b, count) in &self.per_chunk {
@@ -84,7 +142,11 @@ impl PairBindings {
     }
 }
 
-fn chunk(gpu: &Gpu, first: u32, count: u32, base: u64, entries: u64) -> Chunk {
+/// (first, count, base, entries, page, offset) of a chunk.
+type ChunkPlan = (u32, u32, u64, u64, usize, u64);
+
+fn chunk(gpu: &Gpu, plan: ChunkPlan) -> Chunk {
+    let (first, count, base, entries, page, offset) = plan;
     let uniform = buffer::uniform(
         gpu,
         "chunk",
@@ -100,15 +162,23 @@ fn chunk(gpu: &Gpu, first: u32, count: u32, base: u64, entries: u64) -> Chunk {
         count,
         base,
         entries,
+        page,
+        offset,
         uniform,
     }
 }
 
+/// Most entries one binding of the list (or of a per-pair array) may hold.
 fn max_binding_entries(gpu: &Gpu) -> u64 {
     gpu.limits
         .max_storage_buffer_binding_size
         .min(gpu.limits.max_buffer_size)
-        / 4
+        / MAX_PAIR_BYTES
+}
+
+/// Most entries one page may hold.
+fn max_page_entries(gpu: &Gpu) -> u64 {
+    gpu.limits.max_buffer_size / MAX_PAIR_BYTES
 }
 
 /// The counting pass runs over all particles at once; it binds the list without writing it.
@@ -137,6 +207,13 @@ fn bind_count(
     )
 }
 
+fn new_page(gpu: &Gpu, k: usize, capacity: u64) -> Page {
+    Page {
+        buf: buffer::storage_zeroed(gpu, &page_label("nbr_list", k), capacity * 4),
+        capacity,
+    }
+}
+
 impl NeighbourList {
     pub fn new(
         gpu: &Gpu,
@@ -147,22 +224,26 @@ impl NeighbourList {
         expected_per_particle: u32,
     ) -> NeighbourList {
         let offsets = buffer::storage_zeroed(gpu, "nbr_offset", (n as u64 + 1) * 4);
-        let capacity = (n as u64 * expected_per_particle as u64).max(64);
-        let capacity = capacity.min(gpu.limits.max_buffer_size / 4);
-        let list = buffer::storage_zeroed(gpu, "nbr_list", capacity * 4);
+        let expected = (n as u64 * expected_per_particle as u64).max(64);
+        // A list that will not fit one binding gets its pages at the first build.
+        let capacity = if expected <= max_binding_entries(gpu) {
+            expected
+        } else {
+            64
+        };
+        let page = new_page(gpu, 0, capacity);
         let scan_kernels = ScanKernels::new(gpu);
         let scan = Scan::new(gpu, &scan_kernels, &offsets, n + 1);
         let count = gpu.kernel("neighbours", &[("FILL", 0.0)]);
         let fill = gpu.kernel("neighbours", &[("FILL", 1.0)]);
-        let whole = chunk(gpu, 0, n, 0, 0);
+        let whole = chunk(gpu, (0, n, 0, 0, 0, 0));
         let count_b = bind_count(
-            gpu, &count, params, pos, cell_start, &offsets, &whole, &list,
+            gpu, &count, params, pos, cell_start, &offsets, &whole, &page.buf,
         );
         NeighbourList {
             n,
             offsets,
-            list,
-            capacity,
+            pages: vec![page],
             chunks: Vec::new(),
             generation: 0,
             entries: 0,
@@ -188,18 +269,10 @@ impl NeighbourList {
         rec.submit();
         let total = buffer::read::<u32>(gpu, &self.offsets, self.n as u64, 1)[0] as u64;
         self.entries = total;
-        if total > self.capacity {
-            let max = gpu.limits.max_buffer_size / 4;
-            if total > max {
-                gpu.abort(&format!(
-                    "the neighbour list needs {total} entries ({} MiB) in one buffer; the adapter's largest buffer is {} MiB (a coarser numerics.dx, or an adapter with larger buffers)",
-                    (total * 4) >> 20,
-                    gpu.limits.max_buffer_size >> 20
-                ));
-            }
-            self.capacity = (total + total / 4 + 64).min(max);
-            self.list = buffer::storage_zeroed(gpu, "nbr_list", self.capacity * 4);
-            self.generation += 1;
+        let plan = self.plan_chunks(gpu, total);
+        let page0 = self.pages[0].buf.clone();
+        self.fit_pages(gpu, &plan);
+        if self.pages[0].buf != page0 {
             self.count_b = bind_count(
                 gpu,
                 &self.count,
@@ -208,10 +281,9 @@ impl NeighbourList {
                 &self.cell_start,
                 &self.offsets,
                 &self.whole,
-                &self.list,
+                &self.pages[0].buf,
             );
         }
-        self.split_chunks(gpu, total);
         let fill = self.fill.clone();
         let fill_b = self.bind_pairs(gpu, &fill, &self.fill_resources());
         let mut rec = Recorder::new(gpu, timer);
@@ -228,55 +300,129 @@ impl NeighbourList {
         ]
     }
 
-    /// Splits the particles into chunks whose entries fit one binding. A single chunk binds the
-    /// whole capacity, so it stays valid from build to build; new chunks bump `generation`.
-    fn split_chunks(&mut self, gpu: &Gpu, total: u64) {
+    /// The chunks of a list of `total` entries: one, binding the whole page, while it fits one
+    /// binding; else runs of particles whose entries fill a binding at most, each on its own
+    /// page (no pair kernel reduces across particles, so a chunk may start anywhere).
+    fn plan_chunks(&self, gpu: &Gpu, total: u64) -> Vec<ChunkPlan> {
         let max = self.binding_limit.min(max_binding_entries(gpu));
-        let mut want: Vec<(u32, u32, u64, u64)> = Vec::new();
         if total <= max {
-            want.push((0, self.n, 0, self.capacity.min(max)));
-        } else {
-            let align = (gpu.limits.min_storage_buffer_offset_alignment as u64 / 4).max(1);
-            let offsets: Vec<u32> = buffer::read(gpu, &self.offsets, 0, self.n as u64 + 1);
-            let mut first = 0usize;
-            while first < self.n as usize {
-                let base = offsets[first] as u64 / align * align;
-                // Chunks start on whole reduction blocks, so reduction kernels over pairs
-                // write their partials without overlap.
-                let block = crate::gpu::dispatch::REDUCE_BLOCK as usize;
-                let mut end = (first + block).min(self.n as usize);
-                while end < self.n as usize
-                    && offsets[(end + block).min(self.n as usize)] as u64 - base <= max
-                {
-                    end = (end + block).min(self.n as usize);
-                }
-                let entries = offsets[end] as u64 - base;
-                assert!(
-                    entries <= max,
-                    "one particle's neighbours exceed a storage binding"
-                );
-                want.push((first as u32, (end - first) as u32, base, entries));
-                first = end;
-            }
+            let capacity = if total <= self.pages[0].capacity && self.pages.len() == 1 {
+                self.pages[0].capacity
+            } else {
+                (total + total / 4 + 64).min(max)
+            };
+            return vec![(0, self.n, 0, capacity, 0, 0)];
         }
-        let same = want.len() == self.chunks.len()
-            && want
+        let offsets: Vec<u32> = buffer::read(gpu, &self.offsets, 0, self.n as u64 + 1);
+        let n = self.n as usize;
+        let mut plan = Vec::new();
+        let mut first = 0usize;
+        while first < n {
+            let base = offsets[first] as u64;
+            // the last particle boundary within one binding of `base`
+            let end = offsets[first..=n].partition_point(|&o| o as u64 - base <= max) + first - 1;
+            if end == first {
+                gpu.abort(&format!(
+                    "particle {first} has {} neighbour entries, more than one storage binding takes ({max}); the adapter's binding limit is too small for this case",
+                    offsets[first + 1] as u64 - base
+                ));
+            }
+            let entries = offsets[end] as u64 - base;
+            plan.push((
+                first as u32,
+                (end - first) as u32,
+                base,
+                entries,
+                plan.len(),
+                0,
+            ));
+            first = end;
+        }
+        plan
+    }
+
+    /// Makes the pages the plan needs (a page is remade when too small, or more than twice
+    /// too large) and the chunks; bumps `generation` when anything changed. For one chunk the
+    /// planned `entries` is the page's capacity, all of it bound.
+    fn fit_pages(&mut self, gpu: &Gpu, plan: &[ChunkPlan]) {
+        let mut changed = false;
+        let single = plan.len() == 1;
+        for (k, c) in plan.iter().enumerate() {
+            let need = c.3.max(1);
+            let fits = |p: &Page| {
+                p.capacity >= need
+                    && if single {
+                        p.capacity <= max_binding_entries(gpu)
+                    } else {
+                        p.capacity <= 2 * need + 1024
+                    }
+            };
+            if k < self.pages.len() && fits(&self.pages[k]) {
+                continue;
+            }
+            let capacity = if single {
+                need
+            } else {
+                (need + need / 4 + 64).min(max_page_entries(gpu))
+            };
+            let page = new_page(gpu, k, capacity);
+            if k < self.pages.len() {
+                self.pages[k] = page;
+            } else {
+                self.pages.push(page);
+            }
+            changed = true;
+        }
+        for k in plan.len()..self.pages.len() {
+            gpu.forget_storage(&page_label("nbr_list", k));
+            changed = true;
+        }
+        self.pages.truncate(plan.len());
+        let mut plan = plan.to_vec();
+        if single {
+            plan[0].3 = self.pages[0].capacity;
+        }
+        let same = plan.len() == self.chunks.len()
+            && plan
                 .iter()
                 .zip(&self.chunks)
-                .all(|(w, c)| *w == (c.first, c.count, c.base, c.entries));
-        if !same {
-            self.chunks = want
-                .into_iter()
-                .map(|(f, c, b, e)| chunk(gpu, f, c, b, e))
-                .collect();
+                .all(|(w, c)| *w == (c.first, c.count, c.base, c.entries, c.page, c.offset));
+        if changed || !same {
+            self.chunks = plan.into_iter().map(|p| chunk(gpu, p)).collect();
             self.generation += 1;
         }
     }
 
     /// Bind groups of a pair kernel for every chunk: `shared` holds the group-0 resources; the
-    /// chunk, `nbr_list` and `per_pair` arrays (name, buffer, bytes per entry) are bound per chunk.
+    /// chunk, `nbr_list` and `per_pair` arrays are bound per chunk.
     pub fn bind_pairs(&self, gpu: &Gpu, kernel: &Kernel, shared: &[(&str, Res)]) -> PairBindings {
         self.bind_pairs_with(gpu, kernel, shared, &[])
+    }
+
+    /// The chunk's own resources: its parameters, its part of the list and of every per-pair
+    /// array.
+    fn chunk_resources<'a>(
+        &'a self,
+        c: &Chunk,
+        uniform: &'a wgpu::Buffer,
+        per_pair: &[(&'a str, &'a PairArray)],
+    ) -> Vec<(&'a str, Res<'a>)> {
+        let len = c.entries.max(1);
+        let mut res = vec![
+            ("chunk", uniform.into()),
+            (
+                "nbr_list",
+                Res::Range(&self.pages[c.page].buf, c.offset * 4, len * 4),
+            ),
+        ];
+        for &(name, arr) in per_pair {
+            let bpe = arr.bytes_per_entry;
+            res.push((
+                name,
+                Res::Range(&arr.pages[c.page], c.offset * bpe, len * bpe),
+            ));
+        }
+        res
     }
 
     pub fn bind_pairs_with(
@@ -284,19 +430,14 @@ impl NeighbourList {
         gpu: &Gpu,
         kernel: &Kernel,
         shared: &[(&str, Res)],
-        per_pair: &[(&str, &wgpu::Buffer, u64)],
+        per_pair: &[(&str, &PairArray)],
     ) -> PairBindings {
         let per_chunk = self
             .chunks
             .iter()
             .map(|c| {
                 let mut res: Vec<(&str, Res)> = shared.to_vec();
-                res.push(("chunk", (&c.uniform).into()));
-                let len = c.entries.max(1);
-                res.push(("nbr_list", Res::Range(&self.list, c.base * 4, len * 4)));
-                for &(name, buf, bpe) in per_pair {
-                    res.push((name, Res::Range(buf, c.base * bpe, len * bpe)));
-                }
+                res.extend(self.chunk_resources(c, &c.uniform, per_pair));
                 (kernel.bind(gpu, &res), c.count)
             })
             .collect();
@@ -335,17 +476,25 @@ impl NeighbourList {
                 })
                 .collect(),
         };
-        let mut uniforms = Vec::new();
-        let mut per_chunk = Vec::new();
-        for (c, &(first, count)) in self.chunks.iter().zip(&ranges) {
-            let u = chunk(gpu, first, count, c.base, c.entries).uniform;
-            let mut res: Vec<(&str, Res)> = shared.to_vec();
-            res.push(("chunk", (&u).into()));
-            let len = c.entries.max(1);
-            res.push(("nbr_list", Res::Range(&self.list, c.base * 4, len * 4)));
-            per_chunk.push((kernel.bind(gpu, &res), count));
-            uniforms.push(u);
-        }
+        let uniforms: Vec<wgpu::Buffer> = self
+            .chunks
+            .iter()
+            .zip(&ranges)
+            .map(|(c, &(first, count))| {
+                chunk(gpu, (first, count, c.base, c.entries, c.page, c.offset)).uniform
+            })
+            .collect();
+        let per_chunk = self
+            .chunks
+            .iter()
+            .zip(&uniforms)
+            .zip(&ranges)
+            .map(|((c, u), &(_, count))| {
+                let mut res: Vec<(&str, Res)> = shared.to_vec();
+                res.extend(self.chunk_resources(c, u, &[]));
+                (kernel.bind(gpu, &res), count)
+            })
+            .collect();
         PairBindings {
             generation: self.generation,
             per_chunk,
@@ -353,9 +502,27 @@ impl NeighbourList {
         }
     }
 
-    /// Capacity of the list in entries (per-pair arrays must be at least this long).
-    pub fn capacity(&self) -> u64 {
-        self.capacity
+    /// The whole list after the last build, in CSR order (waits for the GPU; for tests and
+    /// diagnostics).
+    pub fn read_entries(&self, gpu: &Gpu) -> Vec<u32> {
+        if self.chunks.len() == 1 {
+            return buffer::read(gpu, &self.pages[0].buf, 0, self.entries);
+        }
+        let mut v = Vec::with_capacity(self.entries as usize);
+        for c in &self.chunks {
+            v.extend(buffer::read::<u32>(
+                gpu,
+                &self.pages[c.page].buf,
+                c.offset,
+                c.entries,
+            ));
+        }
+        v
+    }
+
+    /// Pages of the list (one buffer each; per-pair arrays have as many).
+    pub fn pages(&self) -> usize {
+        self.pages.len()
     }
 }
 

@@ -206,9 +206,18 @@ impl Sampler {
     ) -> Vec<SlicePixel> {
         let count = (w * h) as u64;
         let bytes = std::mem::size_of::<SlicePixel>() as u64;
-        if count > self.capacity {
-            self.pixels = buffer::storage_zeroed(gpu, "slice pixels", count * bytes);
-            self.capacity = count;
+        // More pixels than one binding holds: the grid in bands of whole rows (the shader
+        // places each row by its index in the whole grid, so the bands change no pixel).
+        let fit = gpu
+            .limits
+            .max_storage_buffer_binding_size
+            .min(gpu.limits.max_buffer_size)
+            / bytes;
+        let rows = ((fit / w as u64).max(1) as u32).min(h);
+        let band_pixels = (w * rows) as u64;
+        if band_pixels > self.capacity {
+            self.pixels = buffer::storage_zeroed(gpu, "slice pixels", band_pixels * bytes);
+            self.capacity = band_pixels;
             self.bindings = None;
         }
         if particles > self.particles {
@@ -226,13 +235,6 @@ impl Sampler {
             ]
         };
         let f = |a: [f64; 3]| [a[0] as f32, a[1] as f32, a[2] as f32, 0.0];
-        let params = SliceParams {
-            origin: rel(plane.origin),
-            axis_u: f(plane.u),
-            axis_v: f(plane.v),
-            size: [w, h, 0, 0],
-        };
-        buffer::write(gpu, &self.params, &[params]);
         if self.bindings.is_none() {
             let mut res = pool.to_vec();
             res.push(("slice", (&self.params).into()));
@@ -247,12 +249,32 @@ impl Sampler {
         let [on_particles, on_plane, on_surface] = self.bindings.as_ref().unwrap();
         let mut rec = Recorder::new(gpu, None);
         rec.dispatch(&self.fields_kernel, on_particles, particles as u32);
-        match view {
-            View::Plane => rec.dispatch(&self.plane, on_plane, w * h),
-            View::SurfaceFromAbove => rec.dispatch(&self.surface, on_surface, w * h),
-        }
         rec.submit();
-        let mut px: Vec<SlicePixel> = buffer::read(gpu, &self.pixels, 0, count);
+        let mut px: Vec<SlicePixel> = Vec::with_capacity(count as usize);
+        let mut first = 0;
+        while first < h {
+            let band = rows.min(h - first);
+            let params = SliceParams {
+                origin: rel(plane.origin),
+                axis_u: f(plane.u),
+                axis_v: f(plane.v),
+                size: [w, h, first, band],
+            };
+            buffer::write(gpu, &self.params, &[params]);
+            let mut rec = Recorder::new(gpu, None);
+            match view {
+                View::Plane => rec.dispatch(&self.plane, on_plane, w * band),
+                View::SurfaceFromAbove => rec.dispatch(&self.surface, on_surface, w * band),
+            }
+            rec.submit();
+            px.extend(buffer::read::<SlicePixel>(
+                gpu,
+                &self.pixels,
+                0,
+                (w * band) as u64,
+            ));
+            first += band;
+        }
         if view == View::SurfaceFromAbove {
             for p in px.iter_mut().filter(|p| p.inside()) {
                 p.height += o[2] as f32;

@@ -28,9 +28,10 @@ pub struct ParticleState {
     pub rho_ref: wgpu::Buffer,
     /// enthalpy change of the last heat step (J/kg), for its successor's time-error estimate
     pub dh_prev: wgpu::Buffer,
-    /// free-surface correction tensors, two vec4 per particle (not kept in cell order:
-    /// recomputed after every sort)
+    /// free-surface correction tensor per particle, (Axx, Ayy, Azz, Axy) here and (Axz, Ayz)
+    /// in `corr_cross` (not kept in cell order: recomputed after every sort)
     pub corr: wgpu::Buffer,
+    pub corr_cross: wgpu::Buffer,
 }
 
 impl ParticleState {
@@ -78,7 +79,8 @@ impl ParticleState {
             id: buffer::storage_init(gpu, "id", &ids),
             rho_ref: buffer::storage_init(gpu, "rho_ref", &rho_ref),
             dh_prev: buffer::storage_zeroed(gpu, "dh_prev", n as u64 * 4),
-            corr: buffer::storage_zeroed(gpu, "corr", n as u64 * 32),
+            corr: buffer::storage_zeroed(gpu, "corr", n as u64 * 16),
+            corr_cross: buffer::storage_zeroed(gpu, "corr cross", n as u64 * 8),
         }
     }
 

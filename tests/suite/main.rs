@@ -18,6 +18,7 @@ mod heat_beam;
 mod heat_stefan;
 mod heat_surface;
 mod independent_readers;
+mod limits;
 mod memory_estimate;
 mod neighbour_search;
 mod pictures;

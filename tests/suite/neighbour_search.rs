@@ -112,7 +112,8 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
     let ids: Vec<u32> = buffer::read(gpu, &id_b, 0, n as u64);
     let offsets: Vec<u32> = buffer::read(gpu, &nb.list.offsets, 0, n as u64 + 1);
     let total = offsets[n as usize] as u64;
-    let list: Vec<u32> = buffer::read(gpu, &nb.list.list, 0, total);
+    let list: Vec<u32> = nb.list.read_entries(gpu);
+    assert_eq!(list.len() as u64, total);
     // The sorted positions must be a permutation of the input, in cell order.
     let sorted: Vec<[f32; 4]> = buffer::read(gpu, &pos_b, 0, n as u64);
     for (s, &id) in ids.iter().enumerate() {
