@@ -7,4 +7,6 @@ set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
 source scripts/test_tools.sh
-cargo test --release -- --test-threads 1 "$@"
+# Two tests at a time: lavapipe leaves a core idle while one test compiles shaders, encodes
+# commands or waits on a readback (four tests: 163 s one at a time, 89 s two at a time).
+cargo test --release -- --test-threads 2 "$@"
