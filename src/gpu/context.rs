@@ -357,7 +357,10 @@ mod tests {
         assert_eq!(l.max_buffer_size, 1 << 20);
         let mut l = wgpu::Limits::default();
         lower_limits(&mut l, "binding=64GiB,buffer=70000000000").unwrap();
-        assert_eq!((l.max_storage_buffer_binding_size, l.max_buffer_size), (bind, buf));
+        assert_eq!(
+            (l.max_storage_buffer_binding_size, l.max_buffer_size),
+            (bind, buf)
+        );
         for bad in ["binding=1K", "binding=32 KB", "stack=1M", "binding"] {
             let e = lower_limits(&mut wgpu::Limits::default(), bad).unwrap_err();
             println!("{bad:?}: {e}");
