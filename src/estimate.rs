@@ -25,40 +25,21 @@ pub fn lattice_neighbours(h_over_dx: f64) -> u64 {
     c
 }
 
-/// Bytes per particle of the storage every run holds: the particle state (pos, vel, thermal 16
-/// each; enthalpy, exchange 8; enthalpy0, info, peak, id, rho_ref, dh_prev 4; the correction 16 + 8), the
-/// heat solver (five CG vectors and the beam share 4 each, the system 16) and the cell sort and
-/// list (cell, rank, permutation, list offset 4 each, sort scratch 16). The `memory_estimate`
-/// test holds these to what the allocations make.
-const BYTES_PER_PARTICLE: u64 = 3 * 16 + 2 * 8 + 6 * 4 + 24 + 6 * 4 + 16 + 4 * 4 + 16;
-/// With melt flow: acceleration, its predictor copy, the predictor's velocity and position, the
-/// positions at the last list build (16 each), pressure and sound speed (8), the mobile and
-/// wall marks and index lists (4 each).
-const BYTES_PER_PARTICLE_FLOW: u64 = 5 * 16 + 8 + 4 * 4;
-/// With `[flow] model = "metal"`: the solids' no-slip ghost velocity and the surface normal
-/// (16 each).
-const BYTES_PER_PARTICLE_MELT: u64 = 2 * 16;
-/// Per neighbour-list entry: the entry, the pair's heat coefficient and its geometry (4 each).
-const BYTES_PER_PAIR: u64 = 12;
-
-/// Bytes of GPU storage a case needs: per particle, per neighbour-list entry (at the list's
-/// first capacity) and per grid cell.
+/// Bytes of GPU storage a case needs: the size table's arrays (`sizes`) for its particles,
+/// its neighbour-list entries (at the list's first capacity) and its grid cells.
 pub fn gpu_memory_bytes(case: &Case) -> u64 {
     let n = case.particles();
     let flow = case.spec.physics.flow;
     let radius = case.list_radius();
     let pairs = crate::neighbours::list_entries_per_particle(radius, case.h) as u64;
     let melt = flow && case.spec.flow.physical_melt();
-    let per_particle = BYTES_PER_PARTICLE
-        + if flow { BYTES_PER_PARTICLE_FLOW } else { 0 }
-        + if melt { BYTES_PER_PARTICLE_MELT } else { 0 };
     let cells: u64 = {
         let l = case.domain_length();
         (0..3)
             .map(|a| (l[a] / radius).floor().max(1.0) as u64)
             .product()
     };
-    n * per_particle + n * pairs * BYTES_PER_PAIR + cells * 4
+    crate::sizes::total_bytes(n, n * pairs, cells, flow, melt)
 }
 
 /// Bytes the pictures hold while they are drawn (released after each set): the per-particle
@@ -72,18 +53,16 @@ pub fn picture_bytes(case: &Case) -> u64 {
     case.particles() * 16 + w * (w * 3 / 4) * 32
 }
 
-/// Widest per-particle array (bytes a particle): every such array is bound whole, so the
-/// particle count is what one binding of this width allows. The neighbour list and the
-/// per-pair arrays are paged (neighbours/list.rs) and have no such bound.
-pub const WIDEST_PER_PARTICLE: u64 = 16;
-
 /// Refuses a case whose per-particle arrays pass what the adapter binds or holds in one buffer,
 /// before anything is allocated: the sizes, the adapter's limit and the particle count it
 /// allows in the message (exit 4).
 pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     let n = case.particles();
     let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
-    let bytes = n * WIDEST_PER_PARTICLE;
+    // Every per-particle array is bound whole; the neighbour list and the per-pair arrays
+    // are paged (neighbours/list.rs) and have no such bound.
+    let widest = crate::sizes::widest_per_particle();
+    let bytes = n * widest;
     let (limit, name) = if limits.max_storage_buffer_binding_size <= limits.max_buffer_size {
         (
             limits.max_storage_buffer_binding_size,
@@ -94,10 +73,10 @@ pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     };
     if bytes > limit {
         return Err(crate::Error::Gpu(format!(
-            "{n} particles need per-particle arrays of {:.1} MiB ({WIDEST_PER_PARTICLE} B a particle) bound whole; this adapter binds {:.1} MiB ({name}): at most {} particles. A coarser numerics.dx, a smaller domain or an adapter with larger bindings",
+            "{n} particles need per-particle arrays of {:.1} MiB ({widest} B a particle) bound whole; this adapter binds {:.1} MiB ({name}): at most {} particles. A coarser numerics.dx, a smaller domain or an adapter with larger bindings",
             mib(bytes),
             mib(limit),
-            limit / WIDEST_PER_PARTICLE
+            limit / widest
         )));
     }
     Ok(())
@@ -189,7 +168,7 @@ mod tests {
         let mut limits = wgpu::Limits::default();
         assert!(super::check_fits(&c, &limits).is_ok());
         // Exactly what the widest per-particle array needs passes; a word less is refused.
-        let need = c.particles() * super::WIDEST_PER_PARTICLE;
+        let need = c.particles() * crate::sizes::widest_per_particle();
         limits.max_storage_buffer_binding_size = need;
         assert!(super::check_fits(&c, &limits).is_ok());
         limits.max_storage_buffer_binding_size = need - 4;

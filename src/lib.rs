@@ -11,6 +11,7 @@ pub mod neighbours;
 pub mod output;
 pub mod shared_constants;
 pub mod sim;
+pub mod sizes;
 pub mod sph;
 pub mod state;
 pub mod study;

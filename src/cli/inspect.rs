@@ -129,7 +129,7 @@ pub fn check(path: &str) -> Result<(), Error> {
             "  fits {}: it binds {:.1} MiB in one array, so up to {} particles (the neighbour list is paged)",
             a.name,
             mib(bind),
-            bind / estimate::WIDEST_PER_PARTICLE
+            bind / ebweld::sizes::widest_per_particle()
         );
     }
     let p = &c.spec.physics;

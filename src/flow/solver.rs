@@ -14,6 +14,7 @@ use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, 
 use crate::heat::HeatSolver;
 use crate::neighbours::list::{PairBindings, Subset};
 use crate::neighbours::Neighbours;
+use crate::sizes;
 use crate::state::{ParticleState, SimState};
 use std::rc::Rc;
 
@@ -155,16 +156,14 @@ const SIM_BYTES: u64 = std::mem::size_of::<SimState>() as u64;
 impl FlowSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32) -> FlowSolver {
         let params = flow_params(case);
-        let v4 = |label: &str| buffer::storage_zeroed(gpu, label, n as u64 * 16);
         // The physics a scene runs: model "metal" adds the laminar viscous term and the
         // capillary force; "seed" allocates and dispatches neither.
         let melt = case.spec.flow.physical_melt();
         let switch = |on: bool| if on { 1.0 } else { 0.0 };
-        let melt_array =
-            |label: &str| buffer::storage_zeroed(gpu, label, if melt { n as u64 * 16 } else { 16 });
-        let words = |label: &str, k: u64| buffer::storage_zeroed(gpu, label, k * 4);
-        let mark_mobile = words("mark mobile", n as u64 + 1);
-        let mark_wall = words("mark wall", n as u64 + 1);
+        let per_particle = |a: &sizes::Array| a.zeroed(gpu, n as u64);
+        let melt_array = |a: &sizes::Array| a.zeroed(gpu, if melt { n as u64 } else { 1 });
+        let mark_mobile = per_particle(&sizes::MARK_MOBILE);
+        let mark_wall = per_particle(&sizes::MARK_WALL);
         let scan_kernels = ScanKernels::new(gpu);
         let scans = [
             Scan::new(gpu, &scan_kernels, &mark_mobile, n + 1),
@@ -175,18 +174,18 @@ impl FlowSolver {
             params,
             params_buf: buffer::uniform(gpu, "flow params", &params),
             flags: buffer::storage_zeroed(gpu, "flow flags", 32),
-            pc: buffer::storage_zeroed(gpu, "pressure, sound speed", n as u64 * 8),
-            acc: v4("acc"),
-            acc0: v4("acc0"),
-            vel0: v4("vel0"),
-            pos0: v4("pos0"),
-            pos_build: v4("pos at build"),
-            wall_vel: melt_array("wall ghost velocity"),
-            normal: melt_array("surface normal"),
+            pc: per_particle(&sizes::PRESSURE),
+            acc: per_particle(&sizes::ACC),
+            acc0: per_particle(&sizes::ACC0),
+            vel0: per_particle(&sizes::VEL0),
+            pos0: per_particle(&sizes::POS0),
+            pos_build: per_particle(&sizes::POS_BUILD),
+            wall_vel: melt_array(&sizes::WALL_VEL),
+            normal: melt_array(&sizes::NORMAL),
             mark_mobile,
             mark_wall,
-            mobile_idx: words("mobile indices", n as u64),
-            wall_idx: words("wall indices", n as u64),
+            mobile_idx: per_particle(&sizes::MOBILE_IDX),
+            wall_idx: per_particle(&sizes::WALL_IDX),
             scan_kernels,
             scans,
             mobile: 0,

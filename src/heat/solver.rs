@@ -14,6 +14,7 @@ use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::neighbours::{list::PairArray, list::PairBindings, Neighbours};
 use crate::shared_constants::{Ledger, Mode, PerMode, SolveReduce};
+use crate::sizes;
 use crate::state::{ParticleState, SimState};
 use bytemuck::bytes_of;
 use std::rc::Rc;
@@ -125,7 +126,6 @@ impl HeatSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32, owns_clock: bool) -> HeatSolver {
         let (mats, rows) = gpu_types::materials_gpu(&case.materials);
         let n_partials = crate::gpu::dispatch::reduce_groups(n);
-        let vec = |label: &str| buffer::storage_zeroed(gpu, label, n as u64 * 4);
         let sim = buffer::storage_init(gpu, "sim state", &[SimState::default()]);
         let k = Kernels {
             moments: gpu.kernel("heat_moments", &[]),
@@ -168,16 +168,16 @@ impl HeatSolver {
             material_rows: buffer::storage_init(gpu, "material rows", &rows),
             partials: buffer::storage_zeroed(gpu, "partials", n_partials as u64 * 16),
             n_partials,
-            x: vec("cg x"),
-            r: vec("cg r"),
-            z: vec("cg z"),
-            p: vec("cg p"),
-            q: vec("cg q"),
-            system: buffer::storage_zeroed(gpu, "heat system", n as u64 * 16),
+            x: sizes::CG_X.zeroed(gpu, n as u64),
+            r: sizes::CG_R.zeroed(gpu, n as u64),
+            z: sizes::CG_Z.zeroed(gpu, n as u64),
+            p: sizes::CG_P.zeroed(gpu, n as u64),
+            q: sizes::CG_Q.zeroed(gpu, n as u64),
+            system: sizes::HEAT_SYSTEM.zeroed(gpu, n as u64),
             guard: buffer::storage_init(gpu, "heat guard", &[u32::MAX]),
-            beam_share: vec("beam share"),
-            coef: PairArray::new(gpu, "heat coef", 4),
-            geo: PairArray::new(gpu, "heat geo", 4),
+            beam_share: sizes::BEAM_SHARE.zeroed(gpu, n as u64),
+            coef: PairArray::new(gpu, &sizes::HEAT_COEF),
+            geo: PairArray::new(gpu, &sizes::HEAT_GEO),
             k,
             b: None,
             solver_staging: Staging::new(gpu, std::mem::size_of::<Solver>() as u64),

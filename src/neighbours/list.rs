@@ -5,6 +5,7 @@
 //! same pages.
 
 use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder, Res};
+use crate::sizes;
 use std::rc::Rc;
 
 /// The particles a subset pair kernel visits: their sorted indices, or only their number when
@@ -56,18 +57,19 @@ fn page_label(base: &str, k: usize) -> String {
 
 /// A per-pair array (one value per list entry) on the same pages as the list.
 pub struct PairArray {
-    label: String,
+    label: &'static str,
     bytes_per_entry: u64,
     pages: Vec<wgpu::Buffer>,
 }
 
 impl PairArray {
-    pub fn new(gpu: &Gpu, label: &str, bytes_per_entry: u64) -> PairArray {
-        assert!(bytes_per_entry <= MAX_PAIR_BYTES && bytes_per_entry.is_multiple_of(4));
+    /// An empty array of the size table's kind `a` (pages are made by `fit`).
+    pub fn new(gpu: &Gpu, a: &sizes::Array) -> PairArray {
+        assert!(a.bytes <= MAX_PAIR_BYTES && a.bytes.is_multiple_of(4));
         PairArray {
-            label: label.to_owned(),
-            bytes_per_entry,
-            pages: vec![buffer::storage_zeroed(gpu, label, bytes_per_entry)],
+            label: a.label,
+            bytes_per_entry: a.bytes,
+            pages: vec![a.zeroed(gpu, 1)],
         }
     }
 
@@ -78,7 +80,7 @@ impl PairArray {
         for (k, p) in list.pages.iter().enumerate() {
             let bytes = p.capacity * self.bytes_per_entry;
             if k >= self.pages.len() || self.pages[k].size() < bytes {
-                let b = buffer::storage_zeroed(gpu, &page_label(&self.label, k), bytes);
+                let b = buffer::storage_zeroed(gpu, &page_label(self.label, k), bytes);
                 if k < self.pages.len() {
                     self.pages[k] = b;
                 } else {
@@ -88,7 +90,7 @@ impl PairArray {
             }
         }
         for k in list.pages.len()..self.pages.len() {
-            gpu.forget_storage(&page_label(&self.label, k));
+            gpu.forget_storage(&page_label(self.label, k));
         }
         self.pages.truncate(list.pages.len());
         changed
@@ -209,7 +211,11 @@ fn bind_count(
 
 fn new_page(gpu: &Gpu, k: usize, capacity: u64) -> Page {
     Page {
-        buf: buffer::storage_zeroed(gpu, &page_label("nbr_list", k), capacity * 4),
+        buf: buffer::storage_zeroed(
+            gpu,
+            &page_label(sizes::NBR_LIST.label, k),
+            sizes::NBR_LIST.bytes_for(capacity),
+        ),
         capacity,
     }
 }
@@ -223,7 +229,7 @@ impl NeighbourList {
         cell_start: &wgpu::Buffer,
         expected_per_particle: u32,
     ) -> NeighbourList {
-        let offsets = buffer::storage_zeroed(gpu, "nbr_offset", (n as u64 + 1) * 4);
+        let offsets = sizes::NBR_OFFSET.zeroed(gpu, n as u64);
         let expected = (n as u64 * expected_per_particle as u64).max(64);
         // A list that will not fit one binding gets its pages at the first build.
         let capacity = if expected <= max_binding_entries(gpu) {
@@ -374,7 +380,7 @@ impl NeighbourList {
             changed = true;
         }
         for k in plan.len()..self.pages.len() {
-            gpu.forget_storage(&page_label("nbr_list", k));
+            gpu.forget_storage(&page_label(sizes::NBR_LIST.label, k));
             changed = true;
         }
         self.pages.truncate(plan.len());

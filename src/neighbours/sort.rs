@@ -1,6 +1,7 @@
 //! Counting sort of particles into cells, and the reordering of particle arrays into cell order.
 
-use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder};
+use crate::gpu::{scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder};
+use crate::sizes;
 use std::rc::Rc;
 
 /// A particle array the sort keeps in cell order, with the scratch copy it is gathered into.
@@ -44,12 +45,16 @@ impl CellSort {
         pos: &wgpu::Buffer,
         arrays: &[(&wgpu::Buffer, u32)],
     ) -> CellSort {
-        let cell_start = buffer::storage_zeroed(gpu, "cell_start", (cells as u64 + 1) * 4);
-        let cell_of = buffer::storage_zeroed(gpu, "cell_of", n as u64 * 4);
-        let rank = buffer::storage_zeroed(gpu, "rank", n as u64 * 4);
-        let perm = buffer::storage_zeroed(gpu, "perm", n as u64 * 4);
+        let cell_start = sizes::CELL_START.zeroed(gpu, cells as u64);
+        let cell_of = sizes::CELL_OF.zeroed(gpu, n as u64);
+        let rank = sizes::RANK.zeroed(gpu, n as u64);
+        let perm = sizes::PERM.zeroed(gpu, n as u64);
         let widest = arrays.iter().map(|a| a.1).max().unwrap_or(1) as u64;
-        let scratch = buffer::storage_zeroed(gpu, "sort scratch", n as u64 * 4 * widest);
+        assert!(
+            widest * 4 <= sizes::SORT_SCRATCH.bytes,
+            "a sorted array is wider than the sort's scratch in the size table"
+        );
+        let scratch = sizes::SORT_SCRATCH.zeroed(gpu, n as u64);
         let scan_kernels = ScanKernels::new(gpu);
         let scan = Scan::new(gpu, &scan_kernels, &cell_start, cells + 1);
         let count = gpu.kernel("cells_count", &[]);

@@ -2,7 +2,8 @@
 
 use super::ParticleSet;
 use crate::case::Case;
-use crate::gpu::{buffer, Gpu};
+use crate::gpu::Gpu;
+use crate::sizes;
 
 pub struct ParticleState {
     pub n: u32,
@@ -68,19 +69,19 @@ impl ParticleState {
         let ids: Vec<u32> = (0..n).collect();
         ParticleState {
             n,
-            pos: buffer::storage_init(gpu, "pos", &set.pos),
-            vel: buffer::storage_init(gpu, "vel", &set.vel),
-            enthalpy: buffer::storage_init(gpu, "enthalpy", &h),
-            enthalpy0: buffer::storage_init(gpu, "enthalpy0", &h0),
-            info: buffer::storage_init(gpu, "info", &set.info),
-            thermal: buffer::storage_init(gpu, "thermal", &thermal),
-            peak: buffer::storage_init(gpu, "peak", &h0),
-            exchange: buffer::storage_zeroed(gpu, "exchange", n as u64 * 8),
-            id: buffer::storage_init(gpu, "id", &ids),
-            rho_ref: buffer::storage_init(gpu, "rho_ref", &rho_ref),
-            dh_prev: buffer::storage_zeroed(gpu, "dh_prev", n as u64 * 4),
-            corr: buffer::storage_zeroed(gpu, "corr", n as u64 * 16),
-            corr_cross: buffer::storage_zeroed(gpu, "corr cross", n as u64 * 8),
+            pos: sizes::POS.init(gpu, &set.pos),
+            vel: sizes::VEL.init(gpu, &set.vel),
+            enthalpy: sizes::ENTHALPY.init(gpu, &h),
+            enthalpy0: sizes::ENTHALPY0.init(gpu, &h0),
+            info: sizes::INFO.init(gpu, &set.info),
+            thermal: sizes::THERMAL.init(gpu, &thermal),
+            peak: sizes::PEAK.init(gpu, &h0),
+            exchange: sizes::EXCHANGE.zeroed(gpu, n as u64),
+            id: sizes::ID.init(gpu, &ids),
+            rho_ref: sizes::RHO_REF.init(gpu, &rho_ref),
+            dh_prev: sizes::DH_PREV.zeroed(gpu, n as u64),
+            corr: sizes::CORR.zeroed(gpu, n as u64),
+            corr_cross: sizes::CORR_CROSS.zeroed(gpu, n as u64),
         }
     }
 

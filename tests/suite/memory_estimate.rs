@@ -1,6 +1,7 @@
 //! `ebweld check`'s GPU memory estimate against what a run allocates: the storage buffers a
 //! simulation holds after its first steps (lists built, flow state made where the melt flows)
-//! and a set of pictures (which free what they held).
+//! and a set of pictures (which free what they held). The estimate sums the size table
+//! (src/sizes.rs) that the allocations take their sizes from; this holds the two together.
 
 use crate::common;
 use ebweld::case;
@@ -19,6 +20,15 @@ fn allocated_against_estimate(path: &str, t: f64) -> f64 {
     let total: u64 = held.iter().map(|(_, b)| b).sum();
     let mut big: Vec<_> = held.iter().filter(|(_, b)| *b * 200 > total).collect();
     big.sort_by_key(|(_, b)| std::cmp::Reverse(*b));
+    // Every array of more than 1% of the total is in the size table the estimate sums.
+    let outside: Vec<_> = held
+        .iter()
+        .filter(|(l, b)| *b * 100 > total && !ebweld::sizes::knows(l))
+        .collect();
+    assert!(
+        outside.is_empty(),
+        "{path}: allocated outside the size table: {outside:?}"
+    );
     let rel = estimate / total as f64 - 1.0;
     println!(
         "{path}: {} particles, allocated {:.2} MB, estimated {:.2} MB ({:+.1}%); largest: {}",
