@@ -1,5 +1,6 @@
 // Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); positions wrap
-// on periodic axes. The reference density moves towards the one the particle's temperature and
+// on periodic axes. VERLET: r stays where the predictor put it (r^n + dt u^n + dt^2/2 a^n,
+// velocity Verlet), and a* serves as the next step's a^n. The reference density moves towards the one the particle's temperature and
 // liquid fraction give, with the time constant flow.relax_time: a heat step may melt a particle
 // whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
 // a pressure jump of order B that throws melt out at the sound speed; spread over 20 acoustic
@@ -35,6 +36,8 @@ fn fail(i: u32) {
     }
 }
 
+override VERLET: bool = false;
+
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     if (halted()) {
@@ -59,6 +62,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         rho = v0.w + 0.5 * dt * (a0.w + a.w);
     }
     var p = pos0[i].xyz + 0.5 * dt * (v0.xyz + u);
+    if (VERLET) {
+        p = pos[i].xyz;
+    }
     let len = params.length.xyz;
     for (var k = 0; k < 3; k = k + 1) {
         if (params.periodic[k] == 1u) {

@@ -1,5 +1,6 @@
 // Predictor: u* = u^n + dt a^n, rho* = rho^n + dt (d rho/dt)^n, r* = r^n + dt u^n; the state at
-// the step's start is kept for the corrector.
+// the step's start is kept for the corrector. VERLET: r* = r^n + dt u^n + dt^2/2 a^n, the
+// step's final position (velocity Verlet; the corrector keeps it).
 #import index
 #import params
 #import heat
@@ -14,6 +15,8 @@
 @group(0) @binding(9) var<storage, read_write> pos0: array<vec4<f32>>;
 @group(0) @binding(10) var<storage, read_write> vel0: array<vec4<f32>>;
 @group(0) @binding(11) var<storage, read_write> acc0: array<vec4<f32>>;
+
+override VERLET: bool = false;
 
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
@@ -41,5 +44,9 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         rho = rho + dt * a.w;
     }
     vel[i] = vec4<f32>(v.xyz + dt * a.xyz, rho);
-    pos[i] = vec4<f32>(p.xyz + dt * v.xyz, p.w);
+    var r = p.xyz + dt * v.xyz;
+    if (VERLET) {
+        r = r + (0.5 * dt * dt) * a.xyz;
+    }
+    pos[i] = vec4<f32>(r, p.w);
 }

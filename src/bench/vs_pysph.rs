@@ -11,6 +11,19 @@ use std::path::PathBuf;
 use std::process::Command;
 use std::time::Instant;
 
+/// One ebweld run of the comparison.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct EbweldRun {
+    /// `[flow] integrator`: "heun" (two force evaluations a step, as PySPH's EPEC) or
+    /// "verlet" (one)
+    pub integrator: String,
+    pub wall_s: f64,
+    pub steps: u64,
+    pub rebuilds: u64,
+    /// its simulated seconds per wall second over PySPH's
+    pub speedup: f64,
+}
+
 /// What the comparison measured.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct Comparison {
@@ -18,44 +31,47 @@ pub struct Comparison {
     pub sim_time_s: f64,
     pub threads: usize,
     pub pysph_wall_s: f64,
-    pub ebweld_wall_s: f64,
     pub ebweld_particles: u32,
-    pub ebweld_steps: u64,
-    pub ebweld_rebuilds: u64,
+    pub ebweld: Vec<EbweldRun>,
     /// of a separate start: making the simulation (particles, pipelines, first lists) (s)
     pub ebweld_setup_s: f64,
-    /// ebweld's simulated seconds per wall second over PySPH's
-    pub speedup: f64,
 }
 
 impl Comparison {
     pub fn table(&self) -> String {
         let rate = |wall: f64| self.sim_time_s / wall;
-        format!(
-            "3D dam break (PySPH dam_break_3d geometry), dx = {} m, {} s simulated, {} threads for PySPH\n\
-             {:<10} {:>10} {:>22}\n\
-             {:<10} {:>10.2} {:>22.3e}\n\
-             {:<10} {:>10.2} {:>22.3e}   ({} particles, {} flow steps, {} list rebuilds)\n\
-             ebweld / PySPH: {:.2}x in simulated seconds per wall second; ebweld's start alone \
-             (particles, pipelines, first lists) takes {:.2} s\n",
+        let mut t = format!(
+            "3D dam break (PySPH dam_break_3d geometry), dx = {} m, {} s simulated, {} threads for PySPH, {} particles in ebweld\n\
+             {:<18} {:>10} {:>22} {:>8}\n\
+             {:<18} {:>10.2} {:>22.3e}\n",
             self.dx_m,
             self.sim_time_s,
             self.threads,
+            self.ebweld_particles,
             "",
             "wall (s)",
             "simulated s / wall s",
-            "PySPH",
+            "vs PySPH",
+            "PySPH (EPEC)",
             self.pysph_wall_s,
             rate(self.pysph_wall_s),
-            "ebweld",
-            self.ebweld_wall_s,
-            rate(self.ebweld_wall_s),
-            self.ebweld_particles,
-            self.ebweld_steps,
-            self.ebweld_rebuilds,
-            self.speedup,
+        );
+        for r in &self.ebweld {
+            t += &format!(
+                "{:<18} {:>10.2} {:>22.3e} {:>7.2}x   ({} flow steps, {} list rebuilds)\n",
+                format!("ebweld ({})", r.integrator),
+                r.wall_s,
+                rate(r.wall_s),
+                r.speedup,
+                r.steps,
+                r.rebuilds
+            );
+        }
+        t += &format!(
+            "ebweld's start alone (particles, pipelines, first lists) takes {:.2} s of each run\n",
             self.ebweld_setup_s
-        )
+        );
+        t
     }
 }
 
@@ -119,7 +135,6 @@ pub fn compare(gpu: &Gpu, dx: f64, end: f64, progress: &dyn Fn(&str)) -> Result<
     )?;
     progress(&format!("PySPH dam_break_3d, dx = {dx} m, to t = {end} s"));
     let pysph_wall = run_pysph(&exe, dx, end, threads, &scratch.join("pysph"))?;
-    progress(&format!("ebweld, the same case, to t = {end} s"));
     // As PySPH's --disable-output: no pictures, no frames or checkpoints on the way (the
     // summary and the series at the end only).
     let text = crate::validation::dambreak3d::case_text(dx, end)
@@ -128,31 +143,50 @@ pub fn compare(gpu: &Gpu, dx: f64, end: f64, progress: &dyn Fn(&str)) -> Result<
              checkpoint_wall_minutes = 0.0\n",
             10.0 * end
         );
-    let case = crate::case::from_str(&text, "dam break 3D (vs PySPH)")?;
-    // What the start costs, apart (a second start, not part of the timed run).
-    let t = Instant::now();
-    drop(crate::sim::Simulation::new(gpu, case.clone())?);
-    let setup = t.elapsed().as_secs_f64();
-    let opts = crate::sim::run::RunOptions {
-        out: scratch.join("ebweld"),
-        resume: false,
-        quiet: true,
-        profile: false,
-    };
-    let start = Instant::now();
-    let s = crate::sim::run::run(gpu, case, &opts)?;
-    let ebweld_wall = start.elapsed().as_secs_f64();
+    let mut ebweld = Vec::new();
+    let mut particles = 0;
+    let mut setup = 0.0;
+    for integrator in ["heun", "verlet"] {
+        progress(&format!(
+            "ebweld, the same case, integrator {integrator}, to t = {end} s"
+        ));
+        let t = crate::study::keys::apply_sets(
+            text.clone(),
+            &[format!("flow.integrator={integrator}")],
+        )?;
+        let case = crate::case::from_str(&t, "dam break 3D (vs PySPH)")?;
+        if integrator == "heun" {
+            // What the start costs, apart (a second start, not part of the timed run).
+            let t = Instant::now();
+            drop(crate::sim::Simulation::new(gpu, case.clone())?);
+            setup = t.elapsed().as_secs_f64();
+        }
+        let opts = crate::sim::run::RunOptions {
+            out: scratch.join(format!("ebweld-{integrator}")),
+            resume: false,
+            quiet: true,
+            profile: false,
+        };
+        let start = Instant::now();
+        let s = crate::sim::run::run(gpu, case, &opts)?;
+        let wall = start.elapsed().as_secs_f64();
+        particles = s.particles;
+        ebweld.push(EbweldRun {
+            integrator: integrator.into(),
+            wall_s: wall,
+            steps: s.steps,
+            rebuilds: s.flow.as_ref().map_or(0, |f| f.neighbour_rebuilds),
+            speedup: pysph_wall / wall,
+        });
+    }
     let _ = std::fs::remove_dir_all(&scratch);
     Ok(Comparison {
         dx_m: dx,
         sim_time_s: end,
         threads,
         pysph_wall_s: pysph_wall,
-        ebweld_wall_s: ebweld_wall,
-        ebweld_particles: s.particles,
-        ebweld_steps: s.steps,
-        ebweld_rebuilds: s.flow.as_ref().map_or(0, |f| f.neighbour_rebuilds),
+        ebweld_particles: particles,
+        ebweld,
         ebweld_setup_s: setup,
-        speedup: pysph_wall / ebweld_wall,
     })
 }

@@ -331,6 +331,19 @@ pub enum DensityMethod {
     Summation,
 }
 
+/// How a flow step advances the particles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Integrator {
+    /// the seed's predictor-corrector (Heun): rates at the step's start, an Euler predictor,
+    /// rates at the predicted state, the trapezoidal corrector; two force evaluations a step
+    Heun,
+    /// velocity Verlet: positions to the step's end from the start's rates, one force
+    /// evaluation there (with the velocity predicted by Euler), velocities by the trapezoidal
+    /// rule; the rates carry to the next step, so one force evaluation a step
+    Verlet,
+}
+
 /// Which melt physics the flow runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
@@ -353,6 +366,9 @@ pub struct Flow {
     pub model: FlowModel,
     #[serde(default = "default_density")]
     pub density: DensityMethod,
+    /// "heun" (the seed's predictor-corrector, two force evaluations a step) or "verlet" (one)
+    #[serde(default = "default_integrator")]
+    pub integrator: Integrator,
     /// fastest flow expected (m/s); the artificial sound speed is 10 times it
     #[serde(default)]
     pub expected_velocity: Option<f64>,
@@ -384,6 +400,10 @@ pub struct Flow {
 
 fn default_model() -> FlowModel {
     FlowModel::Seed
+}
+
+fn default_integrator() -> Integrator {
+    Integrator::Heun
 }
 
 impl Flow {
@@ -422,6 +442,7 @@ impl Default for Flow {
         Flow {
             model: default_model(),
             density: default_density(),
+            integrator: default_integrator(),
             expected_velocity: None,
             sound_speed: None,
             vapour_sound_speed: None,

@@ -8,7 +8,7 @@
 //! the melt pool.
 
 use super::gpu_types::{flow_params, FlowParams};
-use crate::case::{spec::DensityMethod, Case};
+use crate::case::{spec::DensityMethod, spec::Integrator, Case};
 use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::heat::HeatSolver;
@@ -140,6 +140,8 @@ pub struct FlowSolver {
     pub mobile: u32,
     pub walls: u32,
     summation: bool,
+    /// `[flow] integrator = "verlet"`: the rates of a step's end carry to the next step
+    verlet: bool,
     k: Kernels,
     b: Option<Bound>,
     sb: Option<SubsetBound>,
@@ -159,6 +161,7 @@ impl FlowSolver {
         // The physics a scene runs: model "metal" adds the laminar viscous term and the
         // capillary force; "seed" allocates and dispatches neither.
         let melt = case.spec.flow.physical_melt();
+        let verlet = case.spec.flow.integrator == Integrator::Verlet;
         let switch = |on: bool| if on { 1.0 } else { 0.0 };
         let per_particle = |a: &sizes::Array| a.zeroed(gpu, n as u64);
         let melt_array = |a: &sizes::Array| a.zeroed(gpu, if melt { n as u64 } else { 1 });
@@ -191,6 +194,7 @@ impl FlowSolver {
             mobile: 0,
             walls: 0,
             summation: case.spec.flow.density == DensityMethod::Summation,
+            verlet,
             k: Kernels {
                 eos: Twice::new(gpu, "flow_eos"),
                 density: Twice::new(gpu, "flow_density"),
@@ -203,8 +207,8 @@ impl FlowSolver {
                 normal: melt.then(|| Twice::new(gpu, "flow_normal")),
                 dt: gpu.kernel("flow_dt", &[]),
                 clock: gpu.kernel("flow_clock", &[]),
-                predict: gpu.kernel("flow_predict", &[]),
-                correct: gpu.kernel("flow_correct", &[]),
+                predict: gpu.kernel("flow_predict", &[("VERLET", switch(verlet))]),
+                correct: gpu.kernel("flow_correct", &[("VERLET", switch(verlet))]),
                 phase: gpu.kernel("phase", &[]),
                 near: gpu.kernel("flow_near", &[]),
                 mark: gpu.kernel("flow_mark", &[]),
@@ -410,9 +414,14 @@ impl FlowSolver {
         sb.forces[k].record(rec, self.k.forces.pick(k));
     }
 
-    fn record_step(&self, rec: &mut Recorder) {
+    /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
+    /// `first` step (the state may have changed since: a heat step, a rebuild's reordering),
+    /// later steps reuse the rates the last corrector evaluation left in `acc`.
+    fn record_step(&self, rec: &mut Recorder, first: bool) {
         let b = self.b.as_ref().unwrap();
-        self.record_rates(rec, 0);
+        if first || !self.verlet {
+            self.record_rates(rec, 0);
+        }
         rec.dispatch_reduce(&self.k.dt, &b.dt, self.mobile);
         rec.dispatch_groups(&self.k.clock, &b.clock, (1, 1, 1));
         rec.dispatch(&self.k.predict, &b.predict, self.mobile);
@@ -447,8 +456,8 @@ impl FlowSolver {
             .write_buffer(&self.flags, 0, bytemuck::cast_slice(&[0u32; 8]));
         let steps = self.batch.min(max_steps).max(1);
         let mut rec = Recorder::new(gpu, timer);
-        for _ in 0..steps {
-            self.record_step(&mut rec);
+        for s in 0..steps {
+            self.record_step(&mut rec, s == 0);
         }
         rec.copy_range(&self.flags, 0, self.staging.buffer(), 0, 32);
         rec.copy_range(&heat.sim, 0, self.staging.buffer(), 32, SIM_BYTES);

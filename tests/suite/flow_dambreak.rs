@@ -58,6 +58,18 @@ fn surge_front_of_water_under_the_metal_model() {
     assert!(rms <= 0.10, "front RMS error {rms:.3}");
 }
 
+/// One force evaluation a step (`[flow] integrator = "verlet"`) against the same experiment
+/// and the same bound as the seed's two-evaluation predictor-corrector.
+#[test]
+fn surge_front_with_one_force_evaluation_a_step() {
+    let (rms, track, steps) = surge_front("integrator = \"verlet\"");
+    for (t, z, e) in &track {
+        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
+    }
+    println!("integrator verlet: RMS relative error of the front {rms:.3} over {steps} steps");
+    assert!(rms <= 0.10, "front RMS error {rms:.3}");
+}
+
 #[test]
 #[ignore]
 fn surge_front_with_summation_density() {
