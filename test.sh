@@ -7,6 +7,6 @@ set -euo pipefail
 cd "$(dirname "$0")"
 source scripts/setup.sh
 source scripts/test_tools.sh
-# Two tests at a time: lavapipe leaves a core idle while one test compiles shaders, encodes
-# commands or waits on a readback (four tests: 163 s one at a time, 89 s two at a time).
-cargo test --release -- --test-threads 2 "$@"
+# One test at a time: each GPU test keeps both cores busy on lavapipe (two at a time took the
+# whole suite 1507 s against 1523 s one at a time, every test twice as long).
+cargo test --release -- --test-threads 1 "$@"
