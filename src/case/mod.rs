@@ -4,6 +4,7 @@ pub mod locate;
 pub mod material;
 mod resolved;
 pub mod spec;
+mod spec_flow;
 mod validate;
 mod validate_cost;
 mod validate_material;

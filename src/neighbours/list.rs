@@ -4,6 +4,8 @@
 //! that no buffer passes the adapter's largest either; per-pair arrays (`PairArray`) have the
 //! same pages.
 
+pub use super::pages::PairArray;
+use super::pages::{new_page, page_label, Page, MAX_PAIR_BYTES};
 use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder, Res};
 use crate::sizes;
 use std::rc::Rc;
@@ -36,73 +38,12 @@ struct ChunkParams {
     _pad: u32,
 }
 
-/// Largest bytes per entry of a per-pair array: pages are sized so that such an array's page
-/// fits one buffer.
-pub const MAX_PAIR_BYTES: u64 = 4;
-
-/// One buffer of list entries.
-struct Page {
-    buf: wgpu::Buffer,
-    /// entries it holds
-    capacity: u64,
-}
-
-fn page_label(base: &str, k: usize) -> String {
-    if k == 0 {
-        base.to_owned()
-    } else {
-        format!("{base} page {k}")
-    }
-}
-
-/// A per-pair array (one value per list entry) on the same pages as the list.
-pub struct PairArray {
-    label: &'static str,
-    bytes_per_entry: u64,
-    pages: Vec<wgpu::Buffer>,
-}
-
-impl PairArray {
-    /// An empty array of the size table's kind `a` (pages are made by `fit`).
-    pub fn new(gpu: &Gpu, a: &sizes::Array) -> PairArray {
-        assert!(a.bytes <= MAX_PAIR_BYTES && a.bytes.is_multiple_of(4));
-        PairArray {
-            label: a.label,
-            bytes_per_entry: a.bytes,
-            pages: vec![a.zeroed(gpu, 1)],
-        }
-    }
-
-    /// Gives every page of `list` a page here at least as large; true when any was remade
-    /// (its values are then undefined).
-    pub fn fit(&mut self, gpu: &Gpu, list: &NeighbourList) -> bool {
-        let mut changed = false;
-        for (k, p) in list.pages.iter().enumerate() {
-            let bytes = p.capacity * self.bytes_per_entry;
-            if k >= self.pages.len() || self.pages[k].size() < bytes {
-                let b = buffer::storage_zeroed(gpu, &page_label(self.label, k), bytes);
-                if k < self.pages.len() {
-                    self.pages[k] = b;
-                } else {
-                    self.pages.push(b);
-                }
-                changed = true;
-            }
-        }
-        for k in list.pages.len()..self.pages.len() {
-            gpu.forget_storage(&page_label(self.label, k));
-        }
-        self.pages.truncate(list.pages.len());
-        changed
-    }
-}
-
 pub struct NeighbourList {
     n: u32,
     pub offsets: wgpu::Buffer,
     /// One page while the list fits one binding (it then binds whole, valid from build to
     /// build); else one page per chunk.
-    pages: Vec<Page>,
+    pub(super) pages: Vec<Page>,
     pub chunks: Vec<Chunk>,
     /// Increases whenever a page is remade or the chunks change: bindings made before are
     /// stale.
@@ -207,17 +148,6 @@ fn bind_count(
             ("nbr_list", Res::Range(list, 0, bytes)),
         ],
     )
-}
-
-fn new_page(gpu: &Gpu, k: usize, capacity: u64) -> Page {
-    Page {
-        buf: buffer::storage_zeroed(
-            gpu,
-            &page_label(sizes::NBR_LIST.label, k),
-            sizes::NBR_LIST.bytes_for(capacity),
-        ),
-        capacity,
-    }
 }
 
 impl NeighbourList {

@@ -3,6 +3,7 @@
 
 mod grid;
 pub mod list;
+mod pages;
 pub mod params;
 mod sort;
 

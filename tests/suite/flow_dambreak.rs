@@ -29,9 +29,20 @@ fn surge_front(flow: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
     ((sq / data.len() as f64).sqrt(), track, sim.flow_steps)
 }
 
+/// The front of a run with `flow` in its [flow] table, printed against the experiment; its
+/// RMS relative error.
+fn print_front(label: &str, flow: &str) -> (f64, Vec<(f64, f64, f64)>) {
+    let (rms, track, steps) = surge_front(flow);
+    for (t, z, e) in &track {
+        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
+    }
+    println!("{label}: RMS relative error of the front {rms:.3} over {steps} steps");
+    (rms, track)
+}
+
 #[test]
 fn surge_front_follows_martin_and_moyce() {
-    let (rms, track, steps) = surge_front("density = \"continuity\"");
+    let (rms, track) = print_front("continuity density", "density = \"continuity\"");
     let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("dambreak_front.csv");
     let mut f = std::fs::File::create(&path).unwrap();
     writeln!(f, "T,Z_sph,Z_experiment").unwrap();
@@ -39,10 +50,6 @@ fn surge_front_follows_martin_and_moyce() {
         writeln!(f, "{t:.4},{z:.4},{e:.4}").unwrap();
     }
     println!("front track written to {}", path.display());
-    for (t, z, e) in &track {
-        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
-    }
-    println!("continuity density: RMS relative error of the front {rms:.3} over {steps} steps");
     assert!(rms <= 0.10, "front RMS error {rms:.3}");
 }
 
@@ -50,11 +57,7 @@ fn surge_front_follows_martin_and_moyce() {
 /// the same bound as the seed's model.
 #[test]
 fn surge_front_of_water_under_the_metal_model() {
-    let (rms, track, steps) = surge_front("model = \"metal\"");
-    for (t, z, e) in &track {
-        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
-    }
-    println!("model metal: RMS relative error of the front {rms:.3} over {steps} steps");
+    let (rms, _) = print_front("model metal", "model = \"metal\"");
     assert!(rms <= 0.10, "front RMS error {rms:.3}");
 }
 
@@ -62,22 +65,14 @@ fn surge_front_of_water_under_the_metal_model() {
 /// and the same bound as the seed's two-evaluation predictor-corrector.
 #[test]
 fn surge_front_with_one_force_evaluation_a_step() {
-    let (rms, track, steps) = surge_front("integrator = \"verlet\"");
-    for (t, z, e) in &track {
-        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
-    }
-    println!("integrator verlet: RMS relative error of the front {rms:.3} over {steps} steps");
+    let (rms, _) = print_front("integrator verlet", "integrator = \"verlet\"");
     assert!(rms <= 0.10, "front RMS error {rms:.3}");
 }
 
 #[test]
 #[ignore]
 fn surge_front_with_summation_density() {
-    let (rms, track, steps) = surge_front("density = \"summation\"");
-    for (t, z, e) in &track {
-        println!("T = {t:.3}: Z = {z:.3} (experiment {e:.3})");
-    }
-    println!("summation density: RMS relative error of the front {rms:.3} over {steps} steps");
+    print_front("summation density", "density = \"summation\"");
 }
 
 #[test]
