@@ -17,15 +17,13 @@ pub enum Subset<'a> {
     Indices(&'a [u32]),
 }
 
-/// Particles `first .. first + count`, whose entries `base .. base + entries` lie on page
-/// `page`, from its entry `offset`.
+/// Particles `first .. first + count`, whose entries `base .. base + entries` lie on the page
+/// of the same index as the chunk, from its first entry.
 pub struct Chunk {
     pub first: u32,
     pub count: u32,
     pub base: u64,
     pub entries: u64,
-    pub page: usize,
-    pub offset: u64,
     uniform: wgpu::Buffer,
 }
 
@@ -85,11 +83,11 @@ impl PairBindings {
     }
 }
 
-/// (first, count, base, entries, page, offset) of a chunk.
-type ChunkPlan = (u32, u32, u64, u64, usize, u64);
+/// (first, count, base, entries) of a chunk.
+type ChunkPlan = (u32, u32, u64, u64);
 
 fn chunk(gpu: &Gpu, plan: ChunkPlan) -> Chunk {
-    let (first, count, base, entries, page, offset) = plan;
+    let (first, count, base, entries) = plan;
     let uniform = buffer::uniform(
         gpu,
         "chunk",
@@ -105,8 +103,6 @@ fn chunk(gpu: &Gpu, plan: ChunkPlan) -> Chunk {
         count,
         base,
         entries,
-        page,
-        offset,
         uniform,
     }
 }
@@ -172,7 +168,7 @@ impl NeighbourList {
         let scan = Scan::new(gpu, &scan_kernels, &offsets, n + 1);
         let count = gpu.kernel("neighbours", &[("FILL", 0.0)]);
         let fill = gpu.kernel("neighbours", &[("FILL", 1.0)]);
-        let whole = chunk(gpu, (0, n, 0, 0, 0, 0));
+        let whole = chunk(gpu, (0, n, 0, 0));
         let count_b = bind_count(
             gpu, &count, params, pos, cell_start, &offsets, &whole, &page.buf,
         );
@@ -247,7 +243,7 @@ impl NeighbourList {
             } else {
                 (total + total / 4 + 64).min(max)
             };
-            return vec![(0, self.n, 0, capacity, 0, 0)];
+            return vec![(0, self.n, 0, capacity)];
         }
         let offsets: Vec<u32> = buffer::read(gpu, &self.offsets, 0, self.n as u64 + 1);
         let n = self.n as usize;
@@ -264,14 +260,7 @@ impl NeighbourList {
                 ));
             }
             let entries = offsets[end] as u64 - base;
-            plan.push((
-                first as u32,
-                (end - first) as u32,
-                base,
-                entries,
-                plan.len(),
-                0,
-            ));
+            plan.push((first as u32, (end - first) as u32, base, entries));
             first = end;
         }
         plan
@@ -322,7 +311,7 @@ impl NeighbourList {
             && plan
                 .iter()
                 .zip(&self.chunks)
-                .all(|(w, c)| *w == (c.first, c.count, c.base, c.entries, c.page, c.offset));
+                .all(|(w, c)| *w == (c.first, c.count, c.base, c.entries));
         if changed || !same {
             self.chunks = plan.into_iter().map(|p| chunk(gpu, p)).collect();
             self.generation += 1;
@@ -335,28 +324,22 @@ impl NeighbourList {
         self.bind_pairs_with(gpu, kernel, shared, &[])
     }
 
-    /// The chunk's own resources: its parameters, its part of the list and of every per-pair
-    /// array.
+    /// Chunk k's own resources: its parameters, its part of the list and of every per-pair
+    /// array (on page k).
     fn chunk_resources<'a>(
         &'a self,
-        c: &Chunk,
+        k: usize,
         uniform: &'a wgpu::Buffer,
         per_pair: &[(&'a str, &'a PairArray)],
     ) -> Vec<(&'a str, Res<'a>)> {
-        let len = c.entries.max(1);
+        let len = self.chunks[k].entries.max(1);
         let mut res = vec![
             ("chunk", uniform.into()),
-            (
-                "nbr_list",
-                Res::Range(&self.pages[c.page].buf, c.offset * 4, len * 4),
-            ),
+            ("nbr_list", Res::Range(&self.pages[k].buf, 0, len * 4)),
         ];
         for &(name, arr) in per_pair {
             let bpe = arr.bytes_per_entry;
-            res.push((
-                name,
-                Res::Range(&arr.pages[c.page], c.offset * bpe, len * bpe),
-            ));
+            res.push((name, Res::Range(&arr.pages[k], 0, len * bpe)));
         }
         res
     }
@@ -371,9 +354,10 @@ impl NeighbourList {
         let per_chunk = self
             .chunks
             .iter()
-            .map(|c| {
+            .enumerate()
+            .map(|(k, c)| {
                 let mut res: Vec<(&str, Res)> = shared.to_vec();
-                res.extend(self.chunk_resources(c, &c.uniform, per_pair));
+                res.extend(self.chunk_resources(k, &c.uniform, per_pair));
                 (kernel.bind(gpu, &res), c.count)
             })
             .collect();
@@ -416,18 +400,15 @@ impl NeighbourList {
             .chunks
             .iter()
             .zip(&ranges)
-            .map(|(c, &(first, count))| {
-                chunk(gpu, (first, count, c.base, c.entries, c.page, c.offset)).uniform
-            })
+            .map(|(c, &(first, count))| chunk(gpu, (first, count, c.base, c.entries)).uniform)
             .collect();
-        let per_chunk = self
-            .chunks
+        let per_chunk = uniforms
             .iter()
-            .zip(&uniforms)
             .zip(&ranges)
-            .map(|((c, u), &(_, count))| {
+            .enumerate()
+            .map(|(k, (u, &(_, count)))| {
                 let mut res: Vec<(&str, Res)> = shared.to_vec();
-                res.extend(self.chunk_resources(c, u, &[]));
+                res.extend(self.chunk_resources(k, u, &[]));
                 (kernel.bind(gpu, &res), count)
             })
             .collect();
@@ -445,13 +426,8 @@ impl NeighbourList {
             return buffer::read(gpu, &self.pages[0].buf, 0, self.entries);
         }
         let mut v = Vec::with_capacity(self.entries as usize);
-        for c in &self.chunks {
-            v.extend(buffer::read::<u32>(
-                gpu,
-                &self.pages[c.page].buf,
-                c.offset,
-                c.entries,
-            ));
+        for (c, p) in self.chunks.iter().zip(&self.pages) {
+            v.extend(buffer::read::<u32>(gpu, &p.buf, 0, c.entries));
         }
         v
     }
