@@ -12,11 +12,14 @@ pub fn info(json: bool) -> Result<(), Error> {
         return Err(Gpu::open(None).err().unwrap());
     }
     for (i, a) in list.iter().enumerate() {
-        println!(
-            "adapter {i}{}: {}",
-            if i == 0 { " (default)" } else { "" },
-            a.name
-        );
+        let note = if !a.usable {
+            " (not used: ebweld does not compute on the GL backend)"
+        } else if i == 0 {
+            " (default)"
+        } else {
+            ""
+        };
+        println!("adapter {i}{note}: {}", a.name);
         println!("  backend:                  {}", a.backend);
         println!("  device type:              {}", a.device_type);
         println!("  driver:                   {} {}", a.driver, a.driver_info);

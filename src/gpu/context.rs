@@ -77,6 +77,8 @@ pub struct Gpu {
 /// What `ebweld info` prints for one adapter.
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct AdapterSummary {
+    /// false for a GL adapter, which ebweld lists but never opens
+    pub usable: bool,
     pub name: String,
     pub backend: String,
     pub device_type: String,
@@ -124,6 +126,15 @@ fn backend_rank(b: wgpu::Backend) -> u32 {
     }
 }
 
+/// The backends ebweld computes on. wgpu's GL backend is listed but never opened: measured on
+/// llvmpipe's GL, the same kernels give other answers (see `Gpu::open_with_limits`).
+fn usable_backend(b: wgpu::Backend) -> bool {
+    matches!(
+        b,
+        wgpu::Backend::Vulkan | wgpu::Backend::Metal | wgpu::Backend::Dx12
+    )
+}
+
 fn all_adapters() -> Vec<wgpu::Adapter> {
     let inst = instance();
     let mut adapters = pollster::block_on(inst.enumerate_adapters(wgpu::Backends::all()));
@@ -143,6 +154,7 @@ fn summarize(a: &wgpu::Adapter) -> AdapterSummary {
     let i = a.get_info();
     let l = a.limits();
     AdapterSummary {
+        usable: usable_backend(i.backend),
         name: i.name.clone(),
         backend: format!("{:?}", i.backend),
         device_type: format!("{:?}", i.device_type),
@@ -163,7 +175,7 @@ fn summarize(a: &wgpu::Adapter) -> AdapterSummary {
     }
 }
 
-const NO_ADAPTER_HELP: &str = "no GPU adapter found. ebweld needs a Vulkan, Metal, DX12 or GL \
+const NO_ADAPTER_HELP: &str = "no GPU adapter found. ebweld needs a Vulkan, Metal or DX12 \
 driver; without a GPU, install the software Vulkan driver lavapipe (Debian/Ubuntu: `sudo apt-get \
 install mesa-vulkan-drivers`, Fedora: `mesa-vulkan-drivers`, Arch: `vulkan-swrast`)";
 
@@ -179,9 +191,21 @@ impl Gpu {
     pub fn open_with_limits(wanted: Option<&str>, lowered: Option<&str>) -> Result<Gpu> {
         let env = std::env::var(ADAPTER_ENV).ok().filter(|s| !s.is_empty());
         let wanted = wanted.map(str::to_owned).or(env);
-        let adapters = all_adapters();
+        let (adapters, gl): (Vec<_>, Vec<_>) = all_adapters()
+            .into_iter()
+            .partition(|a| usable_backend(a.get_info().backend));
         if adapters.is_empty() {
-            return Err(Error::Gpu(NO_ADAPTER_HELP.into()));
+            let help = match gl.first() {
+                Some(a) => format!(
+                    "only a GL adapter was found ({}), and ebweld does not run on wgpu's GL \
+                     backend: its answers differ there (the conduction CI weld's depth 8.85 mm \
+                     against 7.92 mm on Vulkan, the beam's deposit per particle 85% off); {}",
+                    a.get_info().name,
+                    NO_ADAPTER_HELP.trim_start_matches("no GPU adapter found. ")
+                ),
+                None => NO_ADAPTER_HELP.into(),
+            };
+            return Err(Error::Gpu(help));
         }
         let adapter = match &wanted {
             Some(w) => {

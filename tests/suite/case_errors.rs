@@ -72,3 +72,24 @@ fn a_missing_file_is_bad_input_not_a_panic() {
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("/nonexistent/case.toml"));
 }
+
+/// wgpu's GL backend gives other answers from the same kernels (llvmpipe's GL: the conduction
+/// CI weld 8.85 mm deep against 7.92 mm on Vulkan), so a run restricted to it must stop with a
+/// GPU error (exit 4) and produce no answer, whether or not the machine has a GL driver.
+#[test]
+fn the_gl_backend_is_refused_not_run() {
+    let dir = std::env::temp_dir().join("ebweld-gl-refused");
+    let case = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/iron_nogap_ci.toml");
+    let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+        .args(["run", "--quiet", "--out"])
+        .arg(&dir)
+        .arg(case)
+        .env("WGPU_BACKEND", "gl")
+        .output()
+        .expect("run ebweld");
+    let err = String::from_utf8_lossy(&out.stderr);
+    println!("exit {:?}: {}", out.status.code(), err.trim());
+    assert_eq!(out.status.code(), Some(4), "exit status");
+    assert!(err.contains("Vulkan, Metal or DX12"), "message: {err}");
+    assert!(!dir.join("summary.json").exists(), "a GL run wrote answers");
+}
