@@ -30,7 +30,12 @@ enum Command {
         json: bool,
     },
     /// Validate a case file and print what it resolves to, without running it
-    Check { case: String },
+    Check {
+        case: String,
+        /// Override a numeric case key, KEY=VALUE, as `run --set` does (repeatable)
+        #[arg(long)]
+        set: Vec<String>,
+    },
     /// Run a case (without one: the built-in default weld)
     Run {
         /// The case file (TOML); see cases/README.md
@@ -162,7 +167,7 @@ fn main() -> ExitCode {
 fn run(cli: Cli) -> Result<(), Error> {
     match cli.command {
         Command::Info { json } => info(json),
-        Command::Check { case } => check(&case),
+        Command::Check { case, set } => check(&case, &set),
         Command::Run {
             case,
             out,

@@ -47,8 +47,9 @@ pub fn info(json: bool) -> Result<(), Error> {
     Ok(())
 }
 
-pub fn check(path: &str) -> Result<(), Error> {
-    let c = case::load(path)?;
+pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
+    let text = ebweld::study::keys::apply_sets(case::read_text(path)?, set)?;
+    let c = case::from_str(&text, path)?;
     println!("{path}: valid");
     if let Some(t) = &c.spec.title {
         println!("  title: {t}");

@@ -5,7 +5,10 @@
 //! solves (m c + dt L) x = b for the temperature change x, then sets H += c x, so the energy
 //! a pass moves is exactly what the symmetric system moved: energy is conserved whatever the
 //! number of passes, and a step may cross a whole latent plateau. Passes repeat until T(H)
-//! agrees with the solved temperature to `PASS_TOLERANCE_K`.
+//! agrees with the solved temperature to `PASS_TOLERANCE_K`. The pairs' conductivities are
+//! evaluated once a step, at its start (heat_coefficients.wgsl); later passes keep them and
+//! rebuild only the capacities and the right-hand side (heat_relinearise.wgsl), a sixth of the
+//! first pass's cost.
 
 use super::gpu_types::{self, Solver};
 use super::params::{body_boxes, heat_params};
@@ -43,6 +46,7 @@ struct Kernels {
     geometry_near_melt: Rc<Kernel>,
     state: Rc<Kernel>,
     coefficients: Rc<Kernel>,
+    relinearise: Rc<Kernel>,
     beam_share: Rc<Kernel>,
     ledger: PerMode<Ledger, Rc<Kernel>>,
     time_error: Rc<Kernel>,
@@ -77,6 +81,7 @@ struct Bound {
     moments_near_melt: PairBindings,
     geometry_near_melt: PairBindings,
     coefficients: PairBindings,
+    relinearise: PairBindings,
     spmv: PairBindings,
     jacobi_sweep: PairBindings,
     exchange: PairBindings,
@@ -134,6 +139,7 @@ impl HeatSolver {
             geometry_near_melt: gpu.kernel("heat_geometry", &[("FULL", 0.0)]),
             state: gpu.kernel("heat_state", &[]),
             coefficients: gpu.kernel("heat_coefficients", &[]),
+            relinearise: gpu.kernel("heat_relinearise", &[]),
             beam_share: gpu.kernel("beam_share", &[]),
             ledger: PerMode::new(|m: Ledger| {
                 gpu.kernel("heat_ledger", &[("MODE", m.value() as f64)])
@@ -265,6 +271,9 @@ impl HeatSolver {
             coefficients: nb
                 .list
                 .bind_pairs_with(gpu, &k.coefficients, &pool, &per_pair),
+            relinearise: nb
+                .list
+                .bind_pairs_with(gpu, &k.relinearise, &pool, &per_pair),
             spmv: nb.list.bind_pairs_with(gpu, &k.spmv, &pool, &per_pair),
             jacobi_sweep: nb
                 .list
@@ -396,7 +405,13 @@ impl HeatSolver {
             {
                 let b = self.b.as_ref().unwrap();
                 rec.dispatch(&self.k.state, &b.state, self.n);
-                b.coefficients.record(&mut rec, &self.k.coefficients);
+                // chi_ij once a step, at its start; later passes rebuild only what H(T)'s
+                // linearisation changes
+                if pass == 0 {
+                    b.coefficients.record(&mut rec, &self.k.coefficients);
+                } else {
+                    b.relinearise.record(&mut rec, &self.k.relinearise);
+                }
             }
             let (iters, residual, converged) = self.solve(gpu, rec, timer);
             stats.unconverged_solves += u32::from(!converged);
