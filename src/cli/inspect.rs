@@ -48,7 +48,7 @@ pub fn info(json: bool) -> Result<(), Error> {
 }
 
 pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
-    let text = ebweld::study::keys::apply_sets(case::read_text(path)?, set)?;
+    let text = ebweld::study::case_text(path, set)?;
     let c = case::from_str(&text, path)?;
     println!("{path}: valid");
     if let Some(t) = &c.spec.title {

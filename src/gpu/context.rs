@@ -120,10 +120,7 @@ fn type_rank(t: wgpu::DeviceType) -> u32 {
 }
 
 fn backend_rank(b: wgpu::Backend) -> u32 {
-    match b {
-        wgpu::Backend::Vulkan | wgpu::Backend::Metal | wgpu::Backend::Dx12 => 0,
-        _ => 1,
-    }
+    u32::from(!usable_backend(b))
 }
 
 /// The backends ebweld computes on. wgpu's GL backend is listed but never opened: measured on

@@ -79,6 +79,8 @@ fn a_missing_file_is_bad_input_not_a_panic() {
 #[test]
 fn the_gl_backend_is_refused_not_run() {
     let dir = std::env::temp_dir().join("ebweld-gl-refused");
+    // An earlier run's outputs must not stand in for this one's.
+    let _ = std::fs::remove_dir_all(&dir);
     let case = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases/iron_nogap_ci.toml");
     let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
         .args(["run", "--quiet", "--out"])
