@@ -1,7 +1,6 @@
 // p = z + beta p.
 #import index
 #import params
-#import solver
 
 @group(0) @binding(1) var<storage, read> z: array<f32>;
 @group(0) @binding(2) var<storage, read_write> p: array<f32>;

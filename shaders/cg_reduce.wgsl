@@ -6,7 +6,6 @@
 #import params
 #import fold
 #import heat
-#import solver
 
 override MODE: u32 = 0u;
 

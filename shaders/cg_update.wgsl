@@ -2,7 +2,6 @@
 #import index
 #import params
 #import reduce
-#import solver
 
 @group(0) @binding(1) var<storage, read> system: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> x: array<f32>;

@@ -68,7 +68,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let r0 = flow.lj_range;
     var mu_i = 0.0;
     if (VISCOUS) {
-        mu_i = materials[material_of(info[i])].fluid.x;
+        mu_i = materials[material_of(info[i])].viscosity;
     }
     var ni = vec4<f32>(0.0);
     var ui = vec3<f32>(0.0);
@@ -120,7 +120,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             var mu_j = mu_i;
             var rho_j = vj.w;
             if (has(infj, MOBILE)) {
-                mu_j = materials[material_of(infj)].fluid.x;
+                mu_j = materials[material_of(infj)].viscosity;
             } else {
                 uj = wall_vel[j].xyz;
                 rho_j = vi.w;

@@ -2,7 +2,6 @@
 #import index
 #import cells
 #import chunk
-#import solver
 
 @group(0) @binding(1) var<storage, read> system: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> nbr_offset: array<u32>;

@@ -21,6 +21,6 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let inf = info[i];
     let m = materials[material_of(inf)];
     let hp = peak[i];
-    let margin = (hp - m.melt.z - 0.5 * m.melt.w) / m.melt.w;
+    let margin = (hp - m.h_melt_start - 0.5 * m.latent_fusion) / m.latent_fusion;
     slice_fields[i] = vec4<f32>(thermal[i].x, thermal[i].w, margin, temperature_of(m, hp));
 }

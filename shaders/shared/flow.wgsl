@@ -1,47 +1,9 @@
-// Melt-flow parameters and the flow's control flags (Rust: flow::gpu_types). Importing this file
+// Melt-flow parameters and the flow's control flags. Importing this file
 // binds the parameters at group 0 binding 25 and the flags at 26.
 #import flags
 #import material
 
-struct FlowParams {
-    // artificial sound speed c0 (m/s), Courant number K
-    sound_speed: f32,
-    courant: f32,
-    // Lennard-Jones strength D (m^2/s^2) and range r0 (m)
-    lj_strength: f32,
-    lj_range: f32,
-    // (m/s^2); ambient pressure p0 (Pa)
-    gravity: vec3<f32>,
-    ambient_pressure: f32,
-    // the artificial viscosity's alpha, beta, eps
-    alpha: f32,
-    beta: f32,
-    eps: f32,
-    // (skin / 2)^2: the squared displacement after which neighbour lists are rebuilt (m^2)
-    rebuild_displacement2: f32,
-    // density by summation (1) or continuity (0); vapour as gas (1)
-    summation: u32,
-    vapour_gas: u32,
-    // Tait exponent of the liquid; ratio of specific heats of the vapour
-    tait_gamma: f32,
-    gas_gamma: f32,
-    // time over which a particle's reference density follows a change of its thermal state
-    // (s): 20 acoustic times h / c0, whatever the heat step
-    relax_time: f32,
-    // moving particles, solid particles next to them (the lengths of the index lists the flow
-    // kernels run over)
-    mobile: u32,
-    walls: u32,
-    // the viscous and capillary step limit (s), 0: none (model "metal": 0.125 h^2 / nu and
-    // 0.25 sqrt(rho h^3 / (2 pi sigma)))
-    dt_limit: f32,
-    // the vapour's squared sound speed at boiling (m^2/s^2): its gas constant is capped at
-    // vapour_c2 / (gamma T_b)
-    vapour_c2: f32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
-}
+// struct FlowParams: declared in Rust (src/flow/gpu_types.rs), emitted by the composer.
 
 // flow_flags[0]: a rebuild is pending (set during a step by the corrector); [1]: halted (no
 // further flow kernel of this submission runs); [2]: error code (1: not a number); [3]: 1 + the
@@ -72,12 +34,12 @@ fn step_blocked() -> bool {
 // density to rho* as the second half of its latent heat goes in, so melting swells the melt
 // gradually instead of releasing the solid-liquid density difference as a pressure jump.
 fn reference_density(m: Material, t: f32, f: f32) -> f32 {
-    let rho_star = m.gas.w;
+    let rho_star = m.liquid_density;
     if (f < 1.0) {
         let s = clamp(2.0 * f - 1.0, 0.0, 1.0);
-        return mix(m.gas.z, rho_star, s);
+        return mix(m.solid_density, rho_star, s);
     }
-    return rho_star - m.extra.x * max(t - m.melt.x, 0.0);
+    return rho_star - m.liquid_density_slope * max(t - m.melting_temperature, 0.0);
 }
 
 // Pressure (x, Pa) and sound speed (y, m/s) of a particle. Liquid: Tait in density against the
@@ -90,15 +52,15 @@ fn equation_of_state(m: Material, rho: f32, t: f32, rho_ref: f32, mobile: bool) 
     if (!mobile) {
         return vec2<f32>(p0, c0);
     }
-    if (flow.vapour_gas == 1u && t > m.melt.y) {
+    if (flow.vapour_gas == 1u && t > m.boiling_temperature) {
         // A softened ideal gas: at liquid-like densities the real vapour's pressure (GPa) and
         // sound speed (~900 m/s for iron) would shrink the step 100-fold; its gas constant is
         // capped so that its sound speed at boiling is flow.vapour_c2's.
-        let rs = min(m.extra.y, flow.vapour_c2 / (flow.gas_gamma * m.melt.y));
+        let rs = min(m.gas_constant, flow.vapour_c2 / (flow.gas_gamma * m.boiling_temperature));
         return vec2<f32>(rho * rs * t, sqrt(flow.gas_gamma * rs * t));
     }
     let gamma = flow.tait_gamma;
-    let b = m.gas.w * c0 * c0 / gamma;
+    let b = m.liquid_density * c0 * c0 / gamma;
     return vec2<f32>(b * (pow(rho / rho_ref, gamma) - 1.0) + p0, c0);
 }
 

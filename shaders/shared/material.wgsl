@@ -1,27 +1,15 @@
-// Material properties on the GPU (Rust: heat::gpu_types::MaterialGpu). Importing this file binds
+// Material properties on the GPU. Importing this file binds
 // `materials` at group 0 binding 20 and `material_rows` at 21.
 //
 // Specific enthalpy H (J/kg) counts from 0 K with the first row's cp below it. Melting and
 // boiling are isothermal: between h_melt_start and + latent fusion the temperature is T_m.
 
-struct Material {
-    // x: first row in material_rows, y: number of rows
-    table: vec4<u32>,
-    // x: T_m (K), y: T_b (K), z: H at the start of melting, w: latent heat of fusion (J/kg)
-    melt: vec4<f32>,
-    // x: liquid cp, y: liquid conductivity, z: latent heat of vaporisation, w: H at boiling start
-    liquid: vec4<f32>,
-    // x: gas cp, y: gas conductivity, z: solid density, w: liquid density at T_m
-    gas: vec4<f32>,
-    // x: thermal slope A of the liquid density (kg/(m^3 K)), y: gas constant R/M (J/(kg K))
-    extra: vec4<f32>,
-    // x: liquid dynamic viscosity (Pa s), y: surface tension at T_m (N/m), z: its slope
-    // d sigma / dT (N/(m K))
-    fluid: vec4<f32>,
-}
+// struct Material: declared once in Rust (src/heat/gpu_types.rs, MaterialGpu), emitted by the
+// composer.
 
 fn surface_tension(m: Material, t: f32) -> f32 {
-    return max(m.fluid.y + m.fluid.z * (t - m.melt.x), 0.0);
+    let dt = t - m.melting_temperature;
+    return max(m.surface_tension_at_melt + m.surface_tension_slope * dt, 0.0);
 }
 
 @group(0) @binding(20) var<storage, read> materials: array<Material>;
@@ -33,41 +21,41 @@ fn surface_tension(m: Material, t: f32) -> f32 {
 const PLATEAU_WIDTH: f32 = 1.0;
 
 fn h_melt_end(m: Material) -> f32 {
-    return m.melt.z + m.melt.w;
+    return m.h_melt_start + m.latent_fusion;
 }
 
 fn h_boil_end(m: Material) -> f32 {
-    return m.liquid.w + m.liquid.z;
+    return m.h_boil_start + m.latent_vaporisation;
 }
 
 fn solid_temperature(m: Material, h: f32) -> f32 {
-    let first = material_rows[m.table.x];
+    let first = material_rows[m.first_row];
     if (h <= first.w) {
         return h / first.y;
     }
-    let n = m.table.y;
+    let n = m.row_count;
     for (var k = 1u; k < n; k = k + 1u) {
-        let b = material_rows[m.table.x + k];
+        let b = material_rows[m.first_row + k];
         if (h <= b.w) {
-            let a = material_rows[m.table.x + k - 1u];
+            let a = material_rows[m.first_row + k - 1u];
             let s = (b.y - a.y) / (b.x - a.x);
             let dh = h - a.w;
             return a.x + 2.0 * dh / (a.y + sqrt(max(a.y * a.y + 2.0 * s * dh, 0.0)));
         }
     }
-    let last = material_rows[m.table.x + n - 1u];
+    let last = material_rows[m.first_row + n - 1u];
     return last.x + (h - last.w) / last.y;
 }
 
 // Where T lies in the solid table: 0 at or below the first row, the row count past the last,
 // else the row k with row k-1 < T <= row k.
 fn solid_row(m: Material, t: f32) -> u32 {
-    if (t <= material_rows[m.table.x].x) {
+    if (t <= material_rows[m.first_row].x) {
         return 0u;
     }
-    let n = m.table.y;
+    let n = m.row_count;
     for (var k = 1u; k < n; k = k + 1u) {
-        if (t <= material_rows[m.table.x + k].x) {
+        if (t <= material_rows[m.first_row + k].x) {
             return k;
         }
     }
@@ -78,49 +66,49 @@ fn solid_row(m: Material, t: f32) -> u32 {
 fn solid_props(m: Material, t: f32) -> vec2<f32> {
     let k = solid_row(m, t);
     if (k == 0u) {
-        return material_rows[m.table.x].yz;
+        return material_rows[m.first_row].yz;
     }
-    if (k == m.table.y) {
-        return material_rows[m.table.x + k - 1u].yz;
+    if (k == m.row_count) {
+        return material_rows[m.first_row + k - 1u].yz;
     }
-    let a = material_rows[m.table.x + k - 1u];
-    let b = material_rows[m.table.x + k];
+    let a = material_rows[m.first_row + k - 1u];
+    let b = material_rows[m.first_row + k];
     return mix(a.yz, b.yz, (t - a.x) / (b.x - a.x));
 }
 
 fn temperature_of(m: Material, h: f32) -> f32 {
     if (h >= h_boil_end(m)) {
-        return m.melt.y + (h - h_boil_end(m)) / m.gas.x;
+        return m.boiling_temperature + (h - h_boil_end(m)) / m.gas_cp;
     }
-    if (h >= m.liquid.w) {
-        return m.melt.y;
+    if (h >= m.h_boil_start) {
+        return m.boiling_temperature;
     }
     if (h >= h_melt_end(m)) {
-        return m.melt.x + (h - h_melt_end(m)) / m.liquid.x;
+        return m.melting_temperature + (h - h_melt_end(m)) / m.liquid_cp;
     }
-    if (h >= m.melt.z) {
-        return m.melt.x;
+    if (h >= m.h_melt_start) {
+        return m.melting_temperature;
     }
     return solid_temperature(m, h);
 }
 
 fn liquid_fraction(m: Material, h: f32) -> f32 {
-    return clamp((h - m.melt.z) / m.melt.w, 0.0, 1.0);
+    return clamp((h - m.h_melt_start) / m.latent_fusion, 0.0, 1.0);
 }
 
 // dH/dT at state H (J/(kg K)); on a latent plateau, the latent heat over PLATEAU_WIDTH.
 fn capacity_of(m: Material, h: f32) -> f32 {
     if (h >= h_boil_end(m)) {
-        return m.gas.x;
+        return m.gas_cp;
     }
-    if (h >= m.liquid.w) {
-        return m.liquid.z / PLATEAU_WIDTH;
+    if (h >= m.h_boil_start) {
+        return m.latent_vaporisation / PLATEAU_WIDTH;
     }
     if (h >= h_melt_end(m)) {
-        return m.liquid.x;
+        return m.liquid_cp;
     }
-    if (h >= m.melt.z) {
-        return m.melt.w / PLATEAU_WIDTH;
+    if (h >= m.h_melt_start) {
+        return m.latent_fusion / PLATEAU_WIDTH;
     }
     return solid_props(m, solid_temperature(m, h)).x;
 }
@@ -128,18 +116,18 @@ fn capacity_of(m: Material, h: f32) -> f32 {
 // Conductivity of a particle in state H: by phase, blended by the fraction on a plateau.
 fn conductivity_of(m: Material, h: f32) -> f32 {
     if (h >= h_boil_end(m)) {
-        return m.gas.y;
+        return m.gas_conductivity;
     }
-    if (h >= m.liquid.w) {
-        let f = (h - m.liquid.w) / m.liquid.z;
-        return mix(m.liquid.y, m.gas.y, f);
+    if (h >= m.h_boil_start) {
+        let f = (h - m.h_boil_start) / m.latent_vaporisation;
+        return mix(m.liquid_conductivity, m.gas_conductivity, f);
     }
     if (h >= h_melt_end(m)) {
-        return m.liquid.y;
+        return m.liquid_conductivity;
     }
-    if (h >= m.melt.z) {
-        let f = (h - m.melt.z) / m.melt.w;
-        return mix(conductivity_at(m, m.melt.x), m.liquid.y, f);
+    if (h >= m.h_melt_start) {
+        let f = (h - m.h_melt_start) / m.latent_fusion;
+        return mix(conductivity_at(m, m.melting_temperature), m.liquid_conductivity, f);
     }
     return conductivity_at(m, solid_temperature(m, h));
 }
@@ -156,22 +144,24 @@ struct ChiPiece {
 }
 
 fn conductivity_piece(m: Material, t: f32) -> ChiPiece {
-    if (t > m.melt.y) {
-        return ChiPiece(m.melt.y, 3.4e38, m.melt.y, m.gas.y, 0.0);
+    if (t > m.boiling_temperature) {
+        let tb = m.boiling_temperature;
+        return ChiPiece(tb, 3.4e38, tb, m.gas_conductivity, 0.0);
     }
-    if (t > m.melt.x) {
-        return ChiPiece(m.melt.x, m.melt.y, m.melt.x, m.liquid.y, 0.0);
+    if (t > m.melting_temperature) {
+        let tm = m.melting_temperature;
+        return ChiPiece(tm, m.boiling_temperature, tm, m.liquid_conductivity, 0.0);
     }
     let k = solid_row(m, t);
     if (k == 0u) {
-        let first = material_rows[m.table.x];
+        let first = material_rows[m.first_row];
         return ChiPiece(-3.4e38, first.x, first.x, first.z, 0.0);
     }
-    let a = material_rows[m.table.x + k - 1u];
-    if (k == m.table.y) {
-        return ChiPiece(a.x, m.melt.x, a.x, a.z, 0.0);
+    let a = material_rows[m.first_row + k - 1u];
+    if (k == m.row_count) {
+        return ChiPiece(a.x, m.melting_temperature, a.x, a.z, 0.0);
     }
-    let b = material_rows[m.table.x + k];
+    let b = material_rows[m.first_row + k];
     return ChiPiece(a.x, b.x, a.x, a.z, (b.z - a.z) / (b.x - a.x));
 }
 
@@ -201,7 +191,7 @@ fn pair_conductivity(mi: Material, ti: f32, ki: f32, pi: ChiPiece, mj: Material,
     let tij = 0.5 * (ti + tj);
     var ai = ki + ki;
     var aj = kj + kj;
-    if (mi.table.x == mj.table.x) {
+    if (mi.first_row == mj.first_row) {
         if (tij != ti || tij != tj) {
             let kij = conductivity_near(mi, pi, tij);
             if (tij != ti) {

@@ -5,28 +5,8 @@
 #import kernel
 #import flags
 
-struct SliceParams {
-    origin: vec4<f32>,
-    axis_u: vec4<f32>,
-    axis_v: vec4<f32>,
-    // x: width, y: height of the whole grid (pixels); z: its first row sampled now, w: the
-    // rows sampled now (a band, when the grid is larger than one binding)
-    size: vec4<u32>,
-}
-
-// One pixel's values: see SlicePixel in output/slices.rs.
-struct SlicePixel {
-    temperature: f32,
-    occupancy: f32,
-    liquid_fraction: f32,
-    fusion_margin: f32,
-    peak_temperature: f32,
-    // of the surface views: the surface's height above the domain's floor (m), -1 where the
-    // column holds no material
-    height: f32,
-    pad0: f32,
-    pad1: f32,
-}
+// structs SliceParams and SlicePixel: declared in Rust (src/output/slices.rs), emitted by the
+// composer.
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;

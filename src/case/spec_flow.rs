@@ -1,6 +1,7 @@
 //! The `[flow]` table of a case file: the melt flow's model, integrator and numerics (part of
 //! `spec`, which re-exports it).
 
+use super::validate::Checker;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -106,7 +107,28 @@ impl Flow {
     pub fn physical_melt(&self) -> bool {
         self.model == FlowModel::Metal
     }
+
+    /// The ranges of the keys above (each error names its key; `case::validate` gathers them).
+    pub(super) fn check(&self, c: &mut Checker) {
+        c.non_negative("flow.alpha", self.alpha());
+        c.non_negative("flow.beta", self.beta());
+        c.positive("flow.eps", self.eps);
+        if let Some(v) = self.expected_velocity {
+            c.positive("flow.expected_velocity", v);
+        }
+        if let Some(v) = self.sound_speed {
+            c.positive("flow.sound_speed", v);
+        }
+        if let Some(v) = self.vapour_sound_speed {
+            c.positive("flow.vapour_sound_speed", v);
+        }
+        c.non_negative("flow.skin", self.skin);
+        if self.heat_every == Some(0) {
+            c.fail("flow.heat_every", "must be >= 1, got 0");
+        }
+    }
 }
+
 fn default_eps() -> f64 {
     0.1
 }

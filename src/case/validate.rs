@@ -128,23 +128,7 @@ fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
 
 /// Flow, physics, weld and output keys.
 fn check_flow_and_outputs(c: &mut Checker, spec: &CaseFile) {
-    let f = &spec.flow;
-    c.non_negative("flow.alpha", f.alpha());
-    c.non_negative("flow.beta", f.beta());
-    c.positive("flow.eps", f.eps);
-    if let Some(v) = f.expected_velocity {
-        c.positive("flow.expected_velocity", v);
-    }
-    if let Some(v) = f.sound_speed {
-        c.positive("flow.sound_speed", v);
-    }
-    if let Some(v) = f.vapour_sound_speed {
-        c.positive("flow.vapour_sound_speed", v);
-    }
-    c.non_negative("flow.skin", f.skin);
-    if f.heat_every == Some(0) {
-        c.fail("flow.heat_every", "must be >= 1, got 0");
-    }
+    spec.flow.check(c);
     c.non_negative("physics.ambient_pressure", spec.physics.ambient_pressure);
 
     if let Some(t) = spec.weld.thickness {

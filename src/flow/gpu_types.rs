@@ -1,34 +1,49 @@
-//! Rust twin of shaders/shared/flow.wgsl's FlowParams, with its layout test.
+//! The flow's uniform block `FlowParams` (declared here once for Rust and WGSL) and the values a
+//! case gives it.
 
 use crate::case::{spec::DensityMethod, spec::Vapour, Case};
 use crate::estimate;
-use bytemuck::{Pod, Zeroable};
 
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, Pod, Zeroable)]
-pub struct FlowParams {
-    pub sound_speed: f32,
-    pub courant: f32,
-    pub lj_strength: f32,
-    pub lj_range: f32,
-    pub gravity: [f32; 3],
-    pub ambient_pressure: f32,
-    pub alpha: f32,
-    pub beta: f32,
-    pub eps: f32,
-    pub rebuild_displacement2: f32,
-    pub summation: u32,
-    pub vapour_gas: u32,
-    pub tait_gamma: f32,
-    pub gas_gamma: f32,
-    pub relax_time: f32,
-    pub mobile: u32,
-    pub walls: u32,
-    pub dt_limit: f32,
-    pub vapour_c2: f32,
-    pub _pad0: u32,
-    pub _pad1: u32,
-    pub _pad2: u32,
+crate::shared_struct! {
+    pub struct FlowParams as "FlowParams" {
+        /// artificial sound speed c0 (m/s), Courant number K
+        pub sound_speed: f32,
+        pub courant: f32,
+        /// Lennard-Jones strength D (m^2/s^2) and range r0 (m)
+        pub lj_strength: f32,
+        pub lj_range: f32,
+        /// (m/s^2); ambient pressure p0 (Pa)
+        pub gravity: [f32; 3],
+        pub ambient_pressure: f32,
+        /// the artificial viscosity's alpha, beta, eps
+        pub alpha: f32,
+        pub beta: f32,
+        pub eps: f32,
+        /// (skin / 2)^2: the squared displacement after which neighbour lists are rebuilt (m^2)
+        pub rebuild_displacement2: f32,
+        /// density by summation (1) or continuity (0); vapour as gas (1)
+        pub summation: u32,
+        pub vapour_gas: u32,
+        /// Tait exponent of the liquid; ratio of specific heats of the vapour
+        pub tait_gamma: f32,
+        pub gas_gamma: f32,
+        /// time over which a particle's reference density follows a change of its thermal state
+        /// (s): 20 acoustic times h / c0, whatever the heat step
+        pub relax_time: f32,
+        /// moving particles, solid particles next to them (the lengths of the index lists the flow
+        /// kernels run over)
+        pub mobile: u32,
+        pub walls: u32,
+        /// the viscous and capillary step limit (s), 0: none (model "metal": 0.125 h^2 / nu and
+        /// 0.25 sqrt(rho h^3 / (2 pi sigma)))
+        pub dt_limit: f32,
+        /// the vapour's squared sound speed at boiling (m^2/s^2): its gas constant is capped at
+        /// vapour_c2 / (gamma T_b)
+        pub vapour_c2: f32,
+        pub _pad0: u32,
+        pub _pad1: u32,
+        pub _pad2: u32,
+    }
 }
 
 pub use crate::estimate::TAIT_GAMMA;
@@ -138,34 +153,6 @@ pub fn melt_dt_limit(case: &Case) -> Option<(f64, &'static str)> {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(
-            super::FlowParams,
-            "flow_forces",
-            "FlowParams",
-            [
-                sound_speed,
-                courant,
-                lj_strength,
-                lj_range,
-                gravity,
-                ambient_pressure,
-                alpha,
-                beta,
-                eps,
-                rebuild_displacement2,
-                summation,
-                vapour_gas,
-                tait_gamma,
-                gas_gamma,
-                relax_time,
-                mobile,
-                walls,
-                dt_limit,
-                vapour_c2,
-                _pad0,
-                _pad1,
-                _pad2
-            ]
-        );
+        crate::gpu::shared_struct::assert_shared_layout::<super::FlowParams>("flow_forces");
     }
 }

@@ -8,6 +8,7 @@ pub mod layout;
 pub mod recorder;
 pub mod scan;
 pub mod shaders;
+pub mod shared_struct;
 
 pub use context::Gpu;
 pub use kernel::{Bindings, Kernel, Res};

@@ -19,13 +19,14 @@ impl ScanKernels {
     }
 }
 
-#[repr(C)]
-#[derive(Clone, Copy, Default, bytemuck::Pod, bytemuck::Zeroable)]
-struct ScanParams {
-    n: u32,
-    _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+crate::shared_struct! {
+    pub struct ScanParams as "ScanParams" {
+        /// elements at this level
+        pub n: u32,
+        pub _pad0: u32,
+        pub _pad1: u32,
+        pub _pad2: u32,
+    }
 }
 
 struct Level {
@@ -106,11 +107,6 @@ impl Scan {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(
-            super::ScanParams,
-            "scan_blocks",
-            "ScanParams",
-            [n, _pad0, _pad1, _pad2]
-        );
+        crate::gpu::shared_struct::assert_shared_layout::<super::ScanParams>("scan_blocks");
     }
 }

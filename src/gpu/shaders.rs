@@ -3,7 +3,8 @@
 //! A stage file may start with lines `#import NAME`; each pulls in `shaders/shared/NAME.wgsl`
 //! once, in the order written (shared files may import others). The composer also prepends the
 //! constants that Rust and WGSL must agree on (dispatch sizes here, flags and modes from
-//! `shared_constants`), so they are written only in Rust.
+//! `shared_constants`) and the structs declared with `shared_struct!`, so they are written only
+//! in Rust.
 
 use super::dispatch::{REDUCE_SPAN, REDUCE_WORKGROUP_SIZE, WORKGROUP_SIZE};
 
@@ -21,6 +22,7 @@ pub fn compose(stage: &str) -> String {
         "// composed by ebweld from shaders/{stage}.wgsl\nconst WG: u32 = {WORKGROUP_SIZE}u;\nconst RWG: u32 = {REDUCE_WORKGROUP_SIZE}u;\nconst RSPAN: u32 = {REDUCE_SPAN}u;\n"
     );
     out.push_str(&crate::shared_constants::wgsl_prelude());
+    out.push_str(super::shared_struct::WGSL);
     let mut seen = Vec::new();
     append(stage, &mut out, &mut seen);
     out

@@ -27,13 +27,14 @@ pub struct Chunk {
     uniform: wgpu::Buffer,
 }
 
-#[repr(C)]
-#[derive(Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
-struct ChunkParams {
-    first: u32,
-    count: u32,
-    base: u32,
-    _pad: u32,
+crate::shared_struct! {
+    pub struct ChunkParams as "Chunk" {
+        /// first particle of the chunk, particles in it, first list entry of the bound range
+        pub first: u32,
+        pub count: u32,
+        pub base: u32,
+        pub _pad: u32,
+    }
 }
 
 pub struct NeighbourList {
@@ -442,11 +443,6 @@ impl NeighbourList {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(
-            super::ChunkParams,
-            "density_list",
-            "Chunk",
-            [first, count, base, _pad]
-        );
+        crate::gpu::shared_struct::assert_shared_layout::<super::ChunkParams>("density_list");
     }
 }

@@ -1,23 +1,24 @@
-//! `Params`, the uniform block every particle kernel reads (WGSL: shaders/shared/params.wgsl).
+//! `Params`, the uniform block every particle kernel reads (declared here for Rust and WGSL).
 
 use super::Grid;
 use std::f64::consts::PI;
 
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct Params {
-    /// particles, cells, unused, unused
-    pub counts: [u32; 4],
-    /// cells along x, y, z; 1 if any axis is periodic
-    pub dims: [u32; 4],
-    /// 1 on periodic axes
-    pub periodic: [u32; 4],
-    /// domain edge lengths (m)
-    pub length: [f32; 4],
-    /// 1 / cell edge (1/m)
-    pub inv_cell: [f32; 4],
-    /// h (m), search radius squared (m^2), 1/(pi h^3) (1/m^3), 1/h (1/m)
-    pub sph: [f32; 4],
+crate::shared_struct! {
+    pub struct Params as "Params" {
+        /// x: particles, y: cells, z, w: unused
+        pub counts: [u32; 4],
+        /// cells along x, y, z; w: 1 if any axis is periodic
+        pub dims: [u32; 4],
+        /// 1 on periodic axes
+        pub periodic: [u32; 4],
+        /// domain edge lengths (m); positions are relative to the domain's minimum corner
+        pub length: [f32; 4],
+        /// 1 / cell edge along each axis (1/m)
+        pub inv_cell: [f32; 4],
+        /// x: smoothing length h (m), y: neighbour search radius squared (m^2),
+        /// z: kernel normalisation 1/(pi h^3) (1/m^3), w: 1/h (1/m)
+        pub sph: [f32; 4],
+    }
 }
 
 impl Params {
@@ -63,11 +64,6 @@ impl Params {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(
-            super::Params,
-            "density_list",
-            "Params",
-            [counts, dims, periodic, length, inv_cell, sph]
-        );
+        crate::gpu::shared_struct::assert_shared_layout::<super::Params>("density_list");
     }
 }

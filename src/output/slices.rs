@@ -7,34 +7,36 @@
 use crate::gpu::{buffer, Bindings, Gpu, Kernel, Recorder, Res};
 use std::rc::Rc;
 
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct SliceParams {
-    pub origin: [f32; 4],
-    pub axis_u: [f32; 4],
-    pub axis_v: [f32; 4],
-    pub size: [u32; 4],
+crate::shared_struct! {
+    pub struct SliceParams as "SliceParams" {
+        pub origin: [f32; 4],
+        pub axis_u: [f32; 4],
+        pub axis_v: [f32; 4],
+        /// x: width, y: height of the whole grid (pixels); z: its first row sampled now, w: the
+        /// rows sampled now (a band, when the grid is larger than one binding)
+        pub size: [u32; 4],
+    }
 }
 
-/// One pixel's sample (shaders/shared/slice_sample.wgsl).
-#[repr(C)]
-#[derive(Clone, Copy, Debug, Default, bytemuck::Pod, bytemuck::Zeroable)]
-pub struct SlicePixel {
-    /// temperature now (K)
-    pub temperature: f32,
-    /// sum_j V_j W: about 1 inside material, below 1/2 outside
-    pub occupancy: f32,
-    pub liquid_fraction: f32,
-    /// (peak enthalpy - the fused threshold) / latent heat of fusion: >= 0 where the metal
-    /// has been molten (the fusion zone of the weld answers)
-    pub fusion_margin: f32,
-    /// the highest temperature reached (K)
-    pub peak_temperature: f32,
-    /// surface views: the surface's height (m), where the column holds material (`inside`);
-    /// the GPU writes it above the domain's floor, the sampler makes it absolute
-    pub height: f32,
-    pub pad0: f32,
-    pub pad1: f32,
+crate::shared_struct! {
+    /// One pixel's sample (shaders/shared/slice_sample.wgsl).
+    pub struct SlicePixel as "SlicePixel" {
+        /// temperature now (K)
+        pub temperature: f32,
+        /// sum_j V_j W: about 1 inside material, below 1/2 outside
+        pub occupancy: f32,
+        pub liquid_fraction: f32,
+        /// (peak enthalpy - the fused threshold) / latent heat of fusion: >= 0 where the metal
+        /// has been molten (the fusion zone of the weld answers)
+        pub fusion_margin: f32,
+        /// the highest temperature reached (K)
+        pub peak_temperature: f32,
+        /// of the surface views: the surface's height above the domain's floor (m), -1 where the
+        /// column holds no material
+        pub height: f32,
+        pub pad0: f32,
+        pub pad1: f32,
+    }
 }
 
 /// A pixel between four samples: the occupancy interpolated with the weights `w`; the fields
@@ -303,26 +305,7 @@ impl Sampler {
 mod tests {
     #[test]
     fn layout_matches_wgsl() {
-        crate::assert_wgsl_layout!(
-            super::SliceParams,
-            "slice",
-            "SliceParams",
-            [origin, axis_u, axis_v, size]
-        );
-        crate::assert_wgsl_layout!(
-            super::SlicePixel,
-            "slice",
-            "SlicePixel",
-            [
-                temperature,
-                occupancy,
-                liquid_fraction,
-                fusion_margin,
-                peak_temperature,
-                height,
-                pad0,
-                pad1
-            ]
-        );
+        crate::gpu::shared_struct::assert_shared_layout::<super::SliceParams>("slice");
+        crate::gpu::shared_struct::assert_shared_layout::<super::SlicePixel>("slice");
     }
 }
