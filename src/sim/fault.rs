@@ -4,7 +4,7 @@
 //! the state read back to name the particle.
 
 use super::Simulation;
-use crate::error::Error;
+use crate::error::{Error, NumericalFault};
 use crate::gpu::{buffer, Gpu};
 use crate::state::lattice::flags;
 use crate::state::Snapshot;
@@ -29,43 +29,7 @@ pub struct Warnings {
     pub picard_mismatch_max_k: f64,
 }
 
-/// What went wrong, for the message.
-pub enum Kind {
-    NotFinite,
-    SolveStalled {
-        iterations: u32,
-        residual: f32,
-    },
-    PicardStalled {
-        mismatch: f32,
-    },
-    StepFloor {
-        what: &'static str,
-        dt: f64,
-        floor: f64,
-    },
-}
-
-impl Kind {
-    fn what(&self) -> String {
-        match self {
-            Kind::NotFinite => "a value (position, velocity, density, enthalpy or temperature) is not a finite number".into(),
-            Kind::SolveStalled { iterations, residual } => format!(
-                "the heat solve stopped at numerics.max_iterations = {iterations} with relative \
-                 residual {residual:.3e} above numerics.tolerance; its largest residual is here"
-            ),
-            Kind::StepFloor { what, dt, floor } => format!(
-                "the {what} step fell to {dt:.3e} s, below its floor {floor:.3e} s; the fastest \
-                 or hottest particle is here"
-            ),
-            Kind::PicardStalled { mismatch } => format!(
-                "the nonlinear passes ran out (numerics.nonlinear_passes) with T(H) and the \
-                 solved temperature {mismatch:.3e} K apart (over {PICARD_FAULT_K} K); the \
-                 hottest particle is here"
-            ),
-        }
-    }
-}
+pub use crate::error::FaultKind as Kind;
 
 /// "particle i (body name) at (x, y, z) mm, phase, T = .. K"
 pub fn describe(sim: &Simulation, snap: &Snapshot, i: usize) -> String {
@@ -151,21 +115,24 @@ impl Simulation {
                 .non_finite_origin(gpu)
                 .or_else(|| first_non_finite(&snap)),
         });
-        if let Some(p) = i.and_then(|i| snap.pos.get(i)) {
-            self.fault_at.set(Some(*p));
+        let position = i.and_then(|i| snap.pos.get(i)).copied();
+        if position.is_some() {
+            self.fault_at.set(position);
         }
-        let at = i.map_or_else(
+        let described = i.map_or_else(
             || "no particle shows it".to_owned(),
             |i| describe(self, &snap, i),
         );
-        Error::Numerical(format!(
-            "{at}: {} (t = {:.6e} s, step {}, heat step {}, flow step {})",
-            kind.what(),
-            self.time,
-            self.steps,
-            self.heat_steps,
-            self.flow_steps
-        ))
+        Error::Numerical(Box::new(NumericalFault {
+            kind,
+            particle: i,
+            position,
+            described,
+            time: self.time,
+            steps: self.steps,
+            heat_steps: self.heat_steps,
+            flow_steps: self.flow_steps,
+        }))
     }
 
     /// The heat step's guards: a non-finite value anywhere, a linear solve stopped above its
@@ -195,6 +162,7 @@ impl Simulation {
             if s.mismatch > PICARD_FAULT_K {
                 let kind = Kind::PicardStalled {
                     mismatch: s.mismatch,
+                    limit: PICARD_FAULT_K,
                 };
                 return Err(self.fault_error(gpu, kind, None));
             }

@@ -89,6 +89,49 @@ fn a_solve_that_cannot_converge_stops_the_run() {
     assert_incomplete_summary(&out, "max_iterations");
 }
 
+/// The library reports the same fault as a value a caller can match: its kind with the
+/// figures, the particle and its position, the time.
+#[test]
+fn a_stalled_solve_is_a_structured_error() {
+    let root = root();
+    let path = root.join("tests/cases/valid_block.toml");
+    let text = std::fs::read_to_string(&path).unwrap();
+    let text = ebweld::study::keys::set(&text, "numerics.max_iterations", 2.0).unwrap();
+    let case = ebweld::case::from_str(&text, &path.to_string_lossy()).unwrap();
+    let out = out_dir("fault_solve_lib");
+    let opts = ebweld::sim::run::RunOptions {
+        resume: false,
+        out,
+        quiet: true,
+        profile: false,
+    };
+    let gpu = common::gpu();
+    let e = ebweld::sim::run::run(&gpu, case, &opts).unwrap_err();
+    println!("{e}");
+    let ebweld::Error::Numerical(f) = &e else {
+        panic!("expected a numerical fault, got {e}");
+    };
+    let ebweld::error::FaultKind::SolveStalled {
+        iterations,
+        residual,
+    } = f.kind
+    else {
+        panic!("expected a stalled solve, got {:?}", f.kind);
+    };
+    assert_eq!(iterations, 2);
+    assert!(residual > 0.0 && residual.is_finite(), "{residual}");
+    let p = f.particle.expect("the particle with the largest residual");
+    assert!(
+        f.described.starts_with(&format!("particle {p} ")),
+        "{}",
+        f.described
+    );
+    assert!(f.position.is_some_and(|x| x.iter().all(|v| v.is_finite())));
+    // It stops the first heat step, before the clock moves.
+    assert!(f.time == 0.0 && f.heat_steps == 1, "{f:?}");
+    assert_eq!(e.exit_code(), 3);
+}
+
 #[test]
 /// A particle thrown out of the domain is an outflow, not an error: removed where it crossed,
 /// its mass booked, the run goes on to its end.
