@@ -217,26 +217,7 @@ fn resolve_bodies(
     let mut bodies = Vec::new();
     for (i, b) in spec.bodies.iter().enumerate() {
         let key = format!("body[{i}]");
-        let mat = materials
-            .iter()
-            .position(|m| m.name == b.material)
-            .or_else(|| {
-                let m = material::builtin(&b.material)?;
-                materials.push(m);
-                Some(materials.len() - 1)
-            });
-        if mat.is_none() && !spec.materials.contains_key(&b.material) {
-            let mut known: Vec<&str> = spec.materials.keys().map(String::as_str).collect();
-            known.push("iron");
-            c.fail(
-                format!("{key}.material"),
-                format!(
-                    "unknown material {:?} (known: {})",
-                    b.material,
-                    known.join(", ")
-                ),
-            );
-        }
+        let mat = body_material(c, spec, materials, &key, &b.material);
         let boiling = mat.map(|m| materials[m].boiling_temperature);
         temperature_in_range(
             c,
@@ -251,34 +232,9 @@ fn resolve_bodies(
             continue;
         }
         if domain_ok {
-            let tol = 1e-9 * (0..3).map(|a| d.max[a] - d.min[a]).fold(0.0, f64::max);
-            let outside = (0..3).find(|&a| b.min[a] < d.min[a] - tol || b.max[a] > d.max[a] + tol);
-            if let Some(a) = outside {
-                c.fail(
-                    key.clone(),
-                    format!(
-                        "lies outside the domain along {}: [{}, {}] not within [{}, {}]",
-                        AXES[a], b.min[a], b.max[a], d.min[a], d.max[a]
-                    ),
-                );
-            }
+            within_domain(c, &key, b, d);
         }
-        let mut counts = [1u32; 3];
-        let mut spacing = [n.dx; 3];
-        if dx_ok {
-            for (a, axis) in AXES.iter().enumerate() {
-                let ext = b.max[a] - b.min[a];
-                if ext < n.dx * (1.0 - 1e-9) {
-                    c.fail(
-                        key.clone(),
-                        format!("is thinner than dx along {axis}: {ext} m < {} m", n.dx),
-                    );
-                }
-                let k = (ext / n.dx).round().clamp(1.0, 1e7);
-                counts[a] = k as u32;
-                spacing[a] = ext / k;
-            }
-        }
+        let (counts, spacing) = lattice(c, &key, b, n.dx, dx_ok);
         if b.shape == spec::Shape::Ellipsoid && b.fixed_temperature.is_some() {
             // The fixed-temperature face correction (heat_geometry.wgsl) knows boxes only.
             c.fail(
@@ -303,6 +259,74 @@ fn resolve_bodies(
         }
     }
     bodies
+}
+
+/// The index of a body's material: one given in the case, else a built-in one (added to
+/// `materials`); none for an unknown name, which is an error naming the known ones.
+fn body_material(
+    c: &mut Checker,
+    spec: &CaseFile,
+    materials: &mut Vec<Material>,
+    key: &str,
+    name: &str,
+) -> Option<usize> {
+    let index = materials.iter().position(|m| m.name == name).or_else(|| {
+        let m = material::builtin(name)?;
+        materials.push(m);
+        Some(materials.len() - 1)
+    });
+    if index.is_none() && !spec.materials.contains_key(name) {
+        let mut known: Vec<&str> = spec.materials.keys().map(String::as_str).collect();
+        known.push("iron");
+        c.fail(
+            format!("{key}.material"),
+            format!("unknown material {:?} (known: {})", name, known.join(", ")),
+        );
+    }
+    index
+}
+
+/// A body must lie in the domain (to a rounding of its size).
+fn within_domain(c: &mut Checker, key: &str, b: &spec::BodySpec, d: &spec::Domain) {
+    let tol = 1e-9 * (0..3).map(|a| d.max[a] - d.min[a]).fold(0.0, f64::max);
+    let outside = (0..3).find(|&a| b.min[a] < d.min[a] - tol || b.max[a] > d.max[a] + tol);
+    if let Some(a) = outside {
+        c.fail(
+            key,
+            format!(
+                "lies outside the domain along {}: [{}, {}] not within [{}, {}]",
+                AXES[a], b.min[a], b.max[a], d.min[a], d.max[a]
+            ),
+        );
+    }
+}
+
+/// A body's lattice: particles along each axis and their spacing, the nearest to dx that fills
+/// it; a body thinner than dx is an error.
+fn lattice(
+    c: &mut Checker,
+    key: &str,
+    b: &spec::BodySpec,
+    dx: f64,
+    dx_ok: bool,
+) -> ([u32; 3], [f64; 3]) {
+    let mut counts = [1u32; 3];
+    let mut spacing = [dx; 3];
+    if dx_ok {
+        for (a, axis) in AXES.iter().enumerate() {
+            let ext = b.max[a] - b.min[a];
+            if ext < dx * (1.0 - 1e-9) {
+                c.fail(
+                    key,
+                    format!("is thinner than dx along {axis}: {ext} m < {dx} m"),
+                );
+            }
+            let k = (ext / dx).round().clamp(1.0, 1e7);
+            counts[a] = k as u32;
+            spacing[a] = ext / k;
+        }
+    }
+    (counts, spacing)
 }
 
 /// Most spacings a domain may span along an axis, and most cells of its cell grid: beyond them

@@ -72,70 +72,9 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
         c.h * 1e3,
         c.spec.numerics.h_over_dx
     );
-    for b in &c.bodies {
-        let mut extra = String::new();
-        if let Some(t) = b.fixed_temperature {
-            extra += &format!(", held at {t} K");
-        }
-        if b.rigid {
-            extra += ", rigid";
-        }
-        println!(
-            "  {}: {} particles ({} x {} x {}), {}, {} K{}",
-            b.name,
-            b.particles(),
-            b.counts[0],
-            b.counts[1],
-            b.counts[2],
-            c.materials[b.material].name,
-            b.initial_temperature,
-            extra
-        );
-        let dev = b
-            .spacing
-            .iter()
-            .map(|s| (s / c.dx() - 1.0).abs())
-            .fold(0.0, f64::max);
-        if dev > 0.01 {
-            println!(
-                "    lattice spacing {:.4?} mm differs from dx by {:.1}% to fit the body",
-                b.spacing.map(|s| s * 1e3),
-                dev * 100.0
-            );
-        }
-    }
+    print_bodies(&c);
     println!("  particles: {}", c.particles());
-    let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
-    let total = estimate::gpu_memory_bytes(&c);
-    println!(
-        "  GPU memory estimate: {:.1} MiB, {:.0} B per particle (per-particle arrays and their \
-         neighbour-list entries); while pictures are drawn up to {:.1} MiB more",
-        mib(total),
-        total as f64 / c.particles().max(1) as f64,
-        mib(estimate::picture_bytes(&c))
-    );
-    // Against the adapter a run would take, where there is one (`check` needs none).
-    let adapters = ebweld::gpu::context::list_adapters();
-    if let Some(a) = adapters.first() {
-        let mut limits = wgpu::Limits {
-            max_buffer_size: a.max_buffer_size,
-            max_storage_buffer_binding_size: a.max_storage_buffer_binding_size,
-            ..wgpu::Limits::default()
-        };
-        if let Ok(spec) = std::env::var(ebweld::gpu::context::LIMITS_ENV) {
-            ebweld::gpu::context::lower_limits(&mut limits, &spec)?;
-        }
-        estimate::check_fits(&c, &limits)?;
-        let bind = limits
-            .max_storage_buffer_binding_size
-            .min(limits.max_buffer_size);
-        println!(
-            "  fits {}: it binds {:.1} MiB in one array, so up to {} particles (the neighbour list is paged)",
-            a.name,
-            mib(bind),
-            bind / ebweld::sizes::widest_per_particle()
-        );
-    }
+    print_memory(&c)?;
     let p = &c.spec.physics;
     println!(
         "  physics: conduction {}, flow {}, gravity {}, vapour {:?}",
@@ -172,6 +111,78 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             b.speed * 1e3,
             b.spot_radius * 1e3,
             b.depth * 1e3
+        );
+    }
+    Ok(())
+}
+
+/// Each body: its particles, lattice, material, temperature; a spacing stretched to fit.
+fn print_bodies(c: &case::Case) {
+    for b in &c.bodies {
+        let mut extra = String::new();
+        if let Some(t) = b.fixed_temperature {
+            extra += &format!(", held at {t} K");
+        }
+        if b.rigid {
+            extra += ", rigid";
+        }
+        println!(
+            "  {}: {} particles ({} x {} x {}), {}, {} K{}",
+            b.name,
+            b.particles(),
+            b.counts[0],
+            b.counts[1],
+            b.counts[2],
+            c.materials[b.material].name,
+            b.initial_temperature,
+            extra
+        );
+        let dev = b
+            .spacing
+            .iter()
+            .map(|s| (s / c.dx() - 1.0).abs())
+            .fold(0.0, f64::max);
+        if dev > 0.01 {
+            println!(
+                "    lattice spacing {:.4?} mm differs from dx by {:.1}% to fit the body",
+                b.spacing.map(|s| s * 1e3),
+                dev * 100.0
+            );
+        }
+    }
+}
+
+/// What the run would hold on the GPU, and whether the adapter a run would take can bind it.
+fn print_memory(c: &case::Case) -> Result<(), Error> {
+    let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
+    let total = estimate::gpu_memory_bytes(c);
+    println!(
+        "  GPU memory estimate: {:.1} MiB, {:.0} B per particle (per-particle arrays and their \
+         neighbour-list entries); while pictures are drawn up to {:.1} MiB more",
+        mib(total),
+        total as f64 / c.particles().max(1) as f64,
+        mib(estimate::picture_bytes(c))
+    );
+    // Against the adapter a run would take, where there is one (`check` needs none).
+    let adapters = ebweld::gpu::context::list_adapters();
+    if let Some(a) = adapters.first() {
+        let mut limits = wgpu::Limits {
+            max_buffer_size: a.max_buffer_size,
+            max_storage_buffer_binding_size: a.max_storage_buffer_binding_size,
+            ..wgpu::Limits::default()
+        };
+        if let Ok(spec) = std::env::var(ebweld::gpu::context::LIMITS_ENV) {
+            ebweld::gpu::context::lower_limits(&mut limits, &spec)?;
+        }
+        estimate::check_fits(c, &limits)?;
+        let bind = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
+        println!(
+            "  fits {}: it binds {:.1} MiB in one array, so up to {} particles (the neighbour list is paged)",
+            a.name,
+            mib(bind),
+            bind / ebweld::sizes::widest_per_particle()
         );
     }
     Ok(())

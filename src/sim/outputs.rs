@@ -160,6 +160,28 @@ pub fn pictures_through(
     pictures_at(gpu, sim, dir, suffix, Some(p))
 }
 
+/// The pictures' temperature scale: the coldest body's start (or fixed) temperature, and the
+/// first body's melting and boiling points (K).
+fn temperature_scale(c: &crate::case::Case) -> (f64, f64, f64) {
+    let t_min = c
+        .bodies
+        .iter()
+        .map(|b| b.fixed_temperature.unwrap_or(b.initial_temperature))
+        .fold(f64::INFINITY, f64::min);
+    let main = &c.materials[c.bodies[0].material];
+    (t_min, main.melting_temperature, main.boiling_temperature)
+}
+
+/// What a temperature picture shows, for its caption.
+fn view_label(name: &str, from_above: bool, plane: &Plane) -> String {
+    match name {
+        "side" => format!("side view, joint plane y = {:.2} mm", plane.origin[1] * 1e3),
+        "top" if from_above => "top surface seen from above".to_owned(),
+        "top" => format!("plane z = {:.2} mm", plane.origin[2] * 1e3),
+        _ => format!("cross-section x = {:.2} mm", plane.origin[0] * 1e3),
+    }
+}
+
 fn pictures_at(
     gpu: &Gpu,
     sim: &mut Simulation,
@@ -169,14 +191,7 @@ fn pictures_at(
 ) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(dir).map_err(|e| io_err(dir, e))?;
     let width = sim.case.spec.output.image_width;
-    let c = &sim.case;
-    let t_min = c
-        .bodies
-        .iter()
-        .map(|b| b.fixed_temperature.unwrap_or(b.initial_temperature))
-        .fold(f64::INFINITY, f64::min);
-    let main = &c.materials[c.bodies[0].material];
-    let (t_melt, t_boil) = (main.melting_temperature, main.boiling_temperature);
+    let (t_min, t_melt, t_boil) = temperature_scale(&sim.case);
     let beam = sim.beam_track();
     let time = sim.time;
     let title = |view: &str| {
@@ -215,12 +230,7 @@ fn pictures_at(
             t_boil,
             beam: beam_uv,
         };
-        let label = match name {
-            "side" => format!("side view, joint plane y = {:.2} mm", plane.origin[1] * 1e3),
-            "top" if from_above => "top surface seen from above".to_owned(),
-            "top" => format!("plane z = {:.2} mm", plane.origin[2] * 1e3),
-            _ => format!("cross-section x = {:.2} mm", plane.origin[0] * 1e3),
-        };
+        let label = view_label(name, from_above, &plane);
         let pic =
             pictures::temperature_picture(width, &plane, &px, &caption(&label), name == "top");
         save(pic, name)?;

@@ -57,6 +57,17 @@ struct LoopState {
     sequence: u64,
 }
 
+impl LoopState {
+    fn start(next: f64, next_row: f64, next_checkpoint: f64) -> LoopState {
+        LoopState {
+            next,
+            next_row,
+            next_checkpoint,
+            sequence: 0,
+        }
+    }
+}
+
 /// Writes a checkpoint of `sim` with the loop's outputs and position: into the rotation, or
 /// as `dir/name` outside it.
 fn write_checkpoint(
@@ -242,6 +253,38 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
     Ok(summary)
 }
 
+fn show_progress(pb: &indicatif::ProgressBar, s: &Simulation, end: f64, depth: f64) {
+    pb.set_position((1000.0 * s.time / end) as u64);
+    pb.set_message(format!(
+        "t = {:.4} / {end:.4} s, step {}, dt {:.2e} s, melt depth {:.2} mm",
+        s.time,
+        s.steps,
+        s.last_dt,
+        depth * 1e3
+    ));
+}
+
+/// The error of a run stopped by a signal, after writing a checkpoint (an error writing it
+/// is the error instead).
+fn interrupted(
+    gpu: &Gpu,
+    sim: &Simulation,
+    out: &Output,
+    st: &LoopState,
+    dir: &Path,
+    sig: &str,
+) -> Error {
+    if let Err(e) = write_checkpoint(gpu, sim, out, st, dir, None) {
+        return e;
+    }
+    Error::Interrupted {
+        time: sim.time,
+        what: format!(
+            "{sig} received; a checkpoint and the outputs so far are written (continue with --resume)"
+        ),
+    }
+}
+
 /// The steps from the start to the end time with every output on the way.
 fn time_loop(
     gpu: &Gpu,
@@ -263,14 +306,10 @@ fn time_loop(
     let ck_wall = sim.case.spec.output.checkpoint_wall_minutes * 60.0;
     let mut st = match resumed {
         Some(st) => st,
+        // A fresh run: the first frame at t = 0.
         None => {
             out.frame(gpu, sim, &opts.out)?;
-            LoopState {
-                next: interval.min(end),
-                next_row: every,
-                next_checkpoint: ck_every,
-                sequence: 0,
-            }
+            LoopState::start(interval.min(end), every, ck_every)
         }
     };
     let mut last_ck_wall = Instant::now();
@@ -292,14 +331,7 @@ fn time_loop(
                 st.sequence += 1;
                 last_ck_wall = Instant::now();
             }
-            pb.set_position((1000.0 * s.time / end) as u64);
-            pb.set_message(format!(
-                "t = {:.4} / {end:.4} s, step {}, dt {:.2e} s, melt depth {:.2} mm",
-                s.time,
-                s.steps,
-                s.last_dt,
-                out.depth * 1e3
-            ));
+            show_progress(&pb, s, end, out.depth);
         });
         if let Err(e) = stepped {
             // The state at a fault, for inspection; --resume takes the last good checkpoint.
@@ -309,18 +341,10 @@ fn time_loop(
             }
             return Err(e);
         }
-        if let Some(e) = row_error.take() {
-            return Err(e);
-        }
+        row_error.take().map_or(Ok(()), Err)?;
         if let Some(sig) = super::interrupt::received() {
             pb.finish_and_clear();
-            write_checkpoint(gpu, sim, out, &st, &opts.out, None)?;
-            return Err(Error::Interrupted {
-                time: sim.time,
-                what: format!(
-                    "{sig} received; a checkpoint and the outputs so far are written (continue with --resume)"
-                ),
-            });
+            return Err(interrupted(gpu, sim, out, &st, &opts.out, sig));
         }
         out.frame(gpu, sim, &opts.out)?;
         if st.next >= end * (1.0 - 1e-12) {
@@ -333,11 +357,17 @@ fn time_loop(
             st.next_checkpoint = (sim.time / ck_every).floor() * ck_every + ck_every;
             last_ck_wall = Instant::now();
         }
-        let wall = start.elapsed().as_secs_f64();
-        write_summary(
-            &summary_path,
-            &summary_at(gpu, sim, out, wall, timer, false, None),
-        )?;
+        // The summary so far, so that a run killed later still has one.
+        let partial = summary_at(
+            gpu,
+            sim,
+            out,
+            start.elapsed().as_secs_f64(),
+            timer,
+            false,
+            None,
+        );
+        write_summary(&summary_path, &partial)?;
     }
     pb.finish_and_clear();
     Ok(())

@@ -110,65 +110,77 @@ pub struct Summary {
 }
 
 /// The short report printed at the end of a run.
+/// The weld's answers in the report: depth and width, the bead, the gap, evaporation.
+fn weld_lines(w: &crate::weld::WeldAnswers) -> String {
+    let mut r = String::new();
+    r += &format!(
+        "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
+        w.penetration_depth_m * 1e3,
+        w.thickness_m * 1e3,
+        if w.achieved { "achieved: >= 3/4 of the thickness" } else { "not achieved: < 3/4 of the thickness" },
+        w.width_m * 1e3,
+        w.fusion_area_m2 * 1e6,
+        w.section_x_m * 1e3
+    );
+    if let Some(b) = &w.bead {
+        r += &bead_line(b);
+    }
+    if let Some(g) = w.gap_bridged_fraction {
+        r += &format!(
+            "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",
+            g * 100.0,
+            match w.gap_open_ahead {
+                Some(true) => "open",
+                Some(false) => "not open",
+                None => "not measured (the beam is at the end of the gap)",
+            }
+        );
+    }
+    r += &format!(
+        "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J\n",
+        w.evaporated_mass_kg,
+        w.evaporated_depth_m * 1e3,
+        w.transmitted_j
+    );
+    r
+}
+
+/// The bead's shape in one line: top underfill or reinforcement, top width, root.
+fn bead_line(b: &crate::weld::bead::Bead) -> String {
+    format!(
+        "bead (x = {:.2} to {:.2} mm): top {}, top width {:.3} mm, root {}\n",
+        b.from_x_m * 1e3,
+        b.to_x_m * 1e3,
+        if b.top_underfill_m >= b.top_reinforcement_m.max(0.0) {
+            format!(
+                "underfill {:.3} mm (its highest point {:+.3} mm)",
+                b.top_underfill_m * 1e3,
+                b.top_reinforcement_m * 1e3
+            )
+        } else {
+            format!(
+                "reinforcement {:.3} mm (its lowest point {:+.3} mm)",
+                b.top_reinforcement_m * 1e3,
+                -b.top_underfill_m * 1e3
+            )
+        },
+        b.top_width_m * 1e3,
+        b.root_sag_m
+            .map_or("not fused through".to_owned(), |s| if s >= 0.0 {
+                format!("sag {:.3} mm below the bottom face", s * 1e3)
+            } else {
+                format!("{:.3} mm above the bottom face", -s * 1e3)
+            })
+    )
+}
+
 pub fn report(s: &Summary, out: &std::path::Path) -> String {
     let e = &s.energy;
     let mut r = String::new();
     r += &format!("case: {}\n", s.case);
     r += &format!("adapter: {}\n", s.adapter);
     if let Some(w) = &s.weld {
-        r += &format!(
-            "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
-            w.penetration_depth_m * 1e3,
-            w.thickness_m * 1e3,
-            if w.achieved { "achieved: >= 3/4 of the thickness" } else { "not achieved: < 3/4 of the thickness" },
-            w.width_m * 1e3,
-            w.fusion_area_m2 * 1e6,
-            w.section_x_m * 1e3
-        );
-        if let Some(b) = &w.bead {
-            r += &format!(
-                "bead (x = {:.2} to {:.2} mm): top {}, top width {:.3} mm, root {}\n",
-                b.from_x_m * 1e3,
-                b.to_x_m * 1e3,
-                if b.top_underfill_m >= b.top_reinforcement_m.max(0.0) {
-                    format!(
-                        "underfill {:.3} mm (its highest point {:+.3} mm)",
-                        b.top_underfill_m * 1e3,
-                        b.top_reinforcement_m * 1e3
-                    )
-                } else {
-                    format!(
-                        "reinforcement {:.3} mm (its lowest point {:+.3} mm)",
-                        b.top_reinforcement_m * 1e3,
-                        -b.top_underfill_m * 1e3
-                    )
-                },
-                b.top_width_m * 1e3,
-                b.root_sag_m
-                    .map_or("not fused through".to_owned(), |s| if s >= 0.0 {
-                        format!("sag {:.3} mm below the bottom face", s * 1e3)
-                    } else {
-                        format!("{:.3} mm above the bottom face", -s * 1e3)
-                    })
-            );
-        }
-        if let Some(g) = w.gap_bridged_fraction {
-            r += &format!(
-                "gap: {:.0}% of the gap plane in the fused zone behind the beam is filled; ahead of the beam it is {}\n",
-                g * 100.0,
-                match w.gap_open_ahead {
-                    Some(true) => "open",
-                    Some(false) => "not open",
-                    None => "not measured (the beam is at the end of the gap)",
-                }
-            );
-        }
-        r += &format!(
-            "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J\n",
-            w.evaporated_mass_kg,
-            w.evaporated_depth_m * 1e3,
-            w.transmitted_j
-        );
+        r += &weld_lines(w);
     }
     if s.energy.outflow_mass > 0.0 {
         r += &format!(

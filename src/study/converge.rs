@@ -144,6 +144,15 @@ pub fn extrapolate(values: &[f64], ratio: f64) -> Option<Extrapolated> {
 }
 
 impl Study {
+    /// Whether three levels or more give the depth within `target` (relative error).
+    fn meets(&self, target: Option<f64>) -> bool {
+        let e = self.extrapolated.get("penetration_depth_m");
+        match (target, e) {
+            (Some(t), Some(e)) => self.levels.len() >= 3 && e.relative_error <= t,
+            _ => false,
+        }
+    }
+
     fn analyse(&mut self) {
         self.extrapolated.clear();
         for key in ANSWERS {
@@ -276,15 +285,7 @@ pub fn converge(
     out: &Path,
     progress: &dyn Fn(&str),
 ) -> Result<Study> {
-    if opts.levels < 2 {
-        return Err(Error::invalid("--levels", "give at least 2 levels"));
-    }
-    if !(opts.ratio > 1.0 && opts.ratio.is_finite()) {
-        return Err(Error::invalid(
-            "--ratio",
-            format!("must be > 1, got {}", opts.ratio),
-        ));
-    }
+    opts.check()?;
     let text = super::case_text(case_path, &opts.sets)?;
     let base = crate::case::from_str(&text, case_path)?;
     std::fs::create_dir_all(out).map_err(|e| Error::Io {
@@ -298,13 +299,7 @@ pub fn converge(
     }
     let (k, n) = opts.shard.unwrap_or((1, 1));
     let case_hash = format!("{:016x}", crate::sim::checkpoint::fnv1a(text.as_bytes()));
-    // A re-run of the same study keeps the levels that finished.
-    let before: Vec<Level> = std::fs::read_to_string(out.join("converge.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<Part>(&t).ok())
-        .filter(|p| p.case_hash == case_hash && p.ratio == opts.ratio)
-        .map(|p| p.levels)
-        .unwrap_or_default();
+    let before = finished_levels(out, &case_hash, opts.ratio);
     let mut study = Study {
         case: case_path.to_owned(),
         case_hash,
@@ -317,13 +312,9 @@ pub fn converge(
     };
     let key = ["numerics.dx".to_owned()];
     for (i, &dx) in dxs.iter().enumerate().filter(|(i, _)| i % n == k - 1) {
+        let tag = format!("level {}/{} (dx = {:.4} mm", i + 1, dxs.len(), dx * 1e3);
         if let Some(l) = before.iter().find(|l| (l.dx_m / dx - 1.0).abs() < 1e-9) {
-            progress(&format!(
-                "level {}/{} (dx = {:.4} mm): finished before, kept",
-                i + 1,
-                dxs.len(),
-                dx * 1e3
-            ));
+            progress(&format!("{tag}): finished before, kept"));
             study.levels.push(l.clone());
             study.analyse();
             study.write(out)?;
@@ -334,27 +325,14 @@ pub fn converge(
             Ok(p) => p,
             // Recorded; the other levels go on and the analysis takes those that ran.
             Err(e) => {
-                progress(&format!(
-                    "level {}/{} (dx = {:.4} mm): failed (exit {}): {e}",
-                    i + 1,
-                    dxs.len(),
-                    dx * 1e3,
-                    e.exit_code()
-                ));
-                study.failed.push(FailedLevel {
-                    dx_m: dx,
-                    exit_status: e.exit_code(),
-                    error: e.to_string(),
-                });
+                progress(&format!("{tag}): failed (exit {}): {e}", e.exit_code()));
+                study.failed.push(FailedLevel::of(dx, &e));
                 study.write(out)?;
                 continue;
             }
         };
         progress(&format!(
-            "level {}/{} (dx = {:.4} mm, {} particles): penetration {:.3} mm in {:.1} s",
-            i + 1,
-            dxs.len(),
-            dx * 1e3,
+            "{tag}, {} particles): penetration {:.3} mm in {:.1} s",
             p.particles,
             p.weld.penetration_depth_m * 1e3,
             p.wall_s
@@ -362,16 +340,49 @@ pub fn converge(
         study.levels.push(level_of(&p));
         study.analyse();
         study.write(out)?;
-        if let (Some(target), None) = (opts.target_error, opts.shard) {
-            let e = study.extrapolated.get("penetration_depth_m");
-            if study.levels.len() >= 3 && e.is_some_and(|e| e.relative_error <= target) {
-                study.recommended_dx_m = Some(dx);
-                study.write(out)?;
-                break;
-            }
+        // With a target error (and not a shard), stop at the first level that meets it.
+        if opts.shard.is_none() && study.meets(opts.target_error) {
+            study.recommended_dx_m = Some(dx);
+            study.write(out)?;
+            break;
         }
     }
     Ok(study)
+}
+
+impl Options {
+    fn check(&self) -> Result<()> {
+        if self.levels < 2 {
+            return Err(Error::invalid("--levels", "give at least 2 levels"));
+        }
+        if !(self.ratio > 1.0 && self.ratio.is_finite()) {
+            return Err(Error::invalid(
+                "--ratio",
+                format!("must be > 1, got {}", self.ratio),
+            ));
+        }
+        Ok(())
+    }
+}
+
+impl FailedLevel {
+    fn of(dx: f64, e: &Error) -> FailedLevel {
+        FailedLevel {
+            dx_m: dx,
+            exit_status: e.exit_code(),
+            error: e.to_string(),
+        }
+    }
+}
+
+/// The levels a run of the same study (same case text, same ratio) left in `out`.
+fn finished_levels(out: &Path, case_hash: &str, ratio: f64) -> Vec<Level> {
+    std::fs::read_to_string(out.join("converge.json"))
+        .ok()
+        .and_then(|t| serde_json::from_str::<Part>(&t).ok())
+        .filter(|p| p.case_hash == case_hash && p.ratio == ratio)
+        .map(|p| p.levels)
+        .unwrap_or_default()
 }
 
 /// What `merge` reads of a shard's converge.json.

@@ -68,3 +68,16 @@ pub struct Row {
     pub status: i32,
     pub line: String,
 }
+
+impl Row {
+    /// Whether this row is point `index` at `values` (a re-run of the same grid keeps it).
+    pub fn is_point(&self, index: usize, values: &[f64]) -> bool {
+        self.index == index
+            && self.values.len() == values.len()
+            && self
+                .values
+                .iter()
+                .zip(values)
+                .all(|(a, b)| (a - b).abs() <= 1e-9 * b.abs())
+    }
+}

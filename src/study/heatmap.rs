@@ -87,11 +87,10 @@ pub fn draw(grid: &Grid, data: &(String, Vec<Row>), path: &Path) -> Result<()> {
             ""
         }
     );
-    let err = |e: &dyn std::fmt::Display| Error::Other(format!("process map: {e}"));
     let mut buf = vec![255u8; (w * h * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| err(&e))?;
+        root.fill(&WHITE).map_err(plot_err)?;
         let (map_area, bar_area) = root.split_horizontally(w - 110);
         let xs = grid.values[0].clone();
         let ys = grid.values.get(1).cloned().unwrap_or_default();
@@ -101,7 +100,7 @@ pub fn draw(grid: &Grid, data: &(String, Vec<Row>), path: &Path) -> Result<()> {
             .x_label_area_size(44)
             .y_label_area_size(if ys.is_empty() { 12 } else { 70 })
             .build_cartesian_2d(-0.5..nx as f64 - 0.5, -0.5..ny as f64 - 0.5)
-            .map_err(|e| err(&e))?;
+            .map_err(plot_err)?;
         let at = |v: &[f64], k: f64| {
             let i = k.round();
             if (k - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < v.len() {
@@ -125,75 +124,104 @@ pub fn draw(grid: &Grid, data: &(String, Vec<Row>), path: &Path) -> Result<()> {
         } else {
             mesh.y_labels(0);
         }
-        mesh.draw().map_err(|e| err(&e))?;
-        for ix in 0..nx {
-            for iy in 0..ny {
-                let d = depth(ix, iy);
-                // A point that failed is grey and says so.
-                let (col, label) = if d.is_finite() {
-                    (colormap::color(d / dmax), format!("{:.2} mm", d * 1e3))
-                } else {
-                    (FAILED, "failed".to_owned())
-                };
-                let (x, y) = (ix as f64, iy as f64);
-                chart
-                    .draw_series(std::iter::once(Rectangle::new(
-                        [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)],
-                        rgb(col).filled(),
-                    )))
-                    .map_err(|e| err(&e))?;
-                let text = if d.is_finite() && d / dmax > 0.6 {
-                    BLACK
-                } else {
-                    WHITE
-                };
-                let style = ("sans-serif", 12).into_font().color(&text).pos(
-                    plotters::style::text_anchor::Pos::new(
-                        plotters::style::text_anchor::HPos::Center,
-                        plotters::style::text_anchor::VPos::Center,
-                    ),
-                );
-                chart
-                    .draw_series(std::iter::once(Text::new(label, (x, y), style)))
-                    .map_err(|e| err(&e))?;
-            }
-        }
+        mesh.draw().map_err(plot_err)?;
+        draw_cells(&mut chart, &depth, nx, ny, dmax)?;
         for seg in contour(&depth, nx, ny, level) {
             chart
                 .draw_series(LineSeries::new(seg.to_vec(), CONTOUR.stroke_width(3)))
-                .map_err(|e| err(&e))?;
+                .map_err(plot_err)?;
         }
-        // The colour bar: depth in mm.
-        let top = dmax * 1e3;
-        let mut bar = ChartBuilder::on(&bar_area)
-            .margin_top(28)
-            .margin_bottom(56)
-            .margin_right(40)
-            .y_label_area_size(0)
-            .right_y_label_area_size(40)
-            .caption("depth (mm)", ("sans-serif", 12))
-            .build_cartesian_2d(0.0..1.0, 0.0..top)
-            .map_err(|e| err(&e))?;
-        bar.configure_mesh()
-            .disable_mesh()
-            .disable_x_axis()
-            .y_label_formatter(&|v| format!("{v:.2}"))
-            .label_style(("sans-serif", 12))
-            .draw()
-            .map_err(|e| err(&e))?;
-        let steps = 100;
-        bar.draw_series((0..steps).map(|k| {
-            let (a, b) = (
-                top * k as f64 / steps as f64,
-                top * (k + 1) as f64 / steps as f64,
-            );
-            Rectangle::new(
-                [(0.0, a), (1.0, b)],
-                rgb(colormap::color((k as f64 + 0.5) / steps as f64)).filled(),
-            )
-        }))
-        .map_err(|e| err(&e))?;
-        root.present().map_err(|e| err(&e))?;
+        colour_bar(&bar_area, dmax * 1e3)?;
+        root.present().map_err(plot_err)?;
     }
     Canvas::from_rgb(w, h, &buf).save(path)
+}
+
+fn plot_err(e: impl std::fmt::Display) -> Error {
+    Error::Other(format!("process map: {e}"))
+}
+
+type Map<'a, 'b> = ChartContext<
+    'a,
+    BitMapBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// One cell per grid point, coloured by its depth and labelled with it; a failed point grey.
+fn draw_cells(
+    chart: &mut Map<'_, '_>,
+    depth: &impl Fn(usize, usize) -> f64,
+    nx: usize,
+    ny: usize,
+    dmax: f64,
+) -> Result<()> {
+    for ix in 0..nx {
+        for iy in 0..ny {
+            let d = depth(ix, iy);
+            // A point that failed is grey and says so.
+            let (col, label) = if d.is_finite() {
+                (colormap::color(d / dmax), format!("{:.2} mm", d * 1e3))
+            } else {
+                (FAILED, "failed".to_owned())
+            };
+            let (x, y) = (ix as f64, iy as f64);
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x - 0.5, y - 0.5), (x + 0.5, y + 0.5)],
+                    rgb(col).filled(),
+                )))
+                .map_err(plot_err)?;
+            let text = if d.is_finite() && d / dmax > 0.6 {
+                BLACK
+            } else {
+                WHITE
+            };
+            let style = ("sans-serif", 12).into_font().color(&text).pos(
+                plotters::style::text_anchor::Pos::new(
+                    plotters::style::text_anchor::HPos::Center,
+                    plotters::style::text_anchor::VPos::Center,
+                ),
+            );
+            chart
+                .draw_series(std::iter::once(Text::new(label, (x, y), style)))
+                .map_err(plot_err)?;
+        }
+    }
+    Ok(())
+}
+
+/// The colour bar: depth in mm, from 0 to `top`.
+fn colour_bar(
+    area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
+    top: f64,
+) -> Result<()> {
+    let mut bar = ChartBuilder::on(area)
+        .margin_top(28)
+        .margin_bottom(56)
+        .margin_right(40)
+        .y_label_area_size(0)
+        .right_y_label_area_size(40)
+        .caption("depth (mm)", ("sans-serif", 12))
+        .build_cartesian_2d(0.0..1.0, 0.0..top)
+        .map_err(plot_err)?;
+    bar.configure_mesh()
+        .disable_mesh()
+        .disable_x_axis()
+        .y_label_formatter(&|v| format!("{v:.2}"))
+        .label_style(("sans-serif", 12))
+        .draw()
+        .map_err(plot_err)?;
+    let steps = 100;
+    bar.draw_series((0..steps).map(|k| {
+        let (a, b) = (
+            top * k as f64 / steps as f64,
+            top * (k + 1) as f64 / steps as f64,
+        );
+        Rectangle::new(
+            [(0.0, a), (1.0, b)],
+            rgb(colormap::color((k as f64 + 0.5) / steps as f64)).filled(),
+        )
+    }))
+    .map_err(plot_err)?;
+    Ok(())
 }

@@ -122,15 +122,7 @@ pub fn sweep(
     let mut failed = 0;
     for (done, &i) in mine.iter().enumerate() {
         let v = grid.point(i);
-        let same = |r: &&Row| {
-            r.index == i
-                && r.values.len() == v.len()
-                && r.values
-                    .iter()
-                    .zip(&v)
-                    .all(|(a, b)| (a - b).abs() <= 1e-9 * b.abs())
-        };
-        if let Some(r) = before.iter().find(same) {
+        if let Some(r) = before.iter().find(|r| r.is_point(i, &v)) {
             progress(&format!(
                 "point {}/{}: finished before, kept",
                 done + 1,
@@ -139,46 +131,10 @@ pub fn sweep(
             rows.push(r.line.clone());
             continue;
         }
-        let label: Vec<String> = grid
-            .keys
-            .iter()
-            .zip(&v)
-            .map(|(k, v)| format!("{k} = {v}"))
-            .collect();
-        let p = match run_point(
-            gpu,
-            &text,
-            case_path,
-            &grid.keys,
-            &v,
-            &out.join("runs").join(format!("point_{i:04}")),
-        ) {
-            Ok(p) => p,
-            // One failed point is recorded and the map goes on.
-            Err(e) => {
-                progress(&format!(
-                    "point {}/{} ({}): failed (exit {}): {e}",
-                    done + 1,
-                    mine.len(),
-                    label.join(", "),
-                    e.exit_code()
-                ));
-                failed += 1;
-                rows.push(failed_row(i, &v, &e));
-                write_rows(&path, &rows)?;
-                continue;
-            }
-        };
-        progress(&format!(
-            "point {}/{} ({}): penetration {:.3} mm{} in {:.1} s",
-            done + 1,
-            mine.len(),
-            label.join(", "),
-            p.weld.penetration_depth_m * 1e3,
-            if p.weld.achieved { " (achieved)" } else { "" },
-            p.wall_s
-        ));
-        rows.push(csv_row(i, &p) + ",0,");
+        let tag = format!("point {}/{}", done + 1, mine.len());
+        let (row, bad) = point_row(gpu, &text, case_path, grid, i, &v, out, &tag, progress);
+        failed += bad as usize;
+        rows.push(row);
         write_rows(&path, &rows)?;
     }
     // Also when every point was kept from before.
@@ -195,6 +151,49 @@ pub fn sweep(
         ));
     }
     Ok(path)
+}
+
+/// Runs point `i` of the grid: its csv row and whether it failed (a failed point is recorded
+/// with its reason, and the map goes on).
+#[allow(clippy::too_many_arguments)]
+fn point_row(
+    gpu: &Gpu,
+    text: &str,
+    case_path: &str,
+    grid: &Grid,
+    i: usize,
+    v: &[f64],
+    out: &Path,
+    tag: &str,
+    progress: &dyn Fn(&str),
+) -> (String, bool) {
+    let label: Vec<String> = grid
+        .keys
+        .iter()
+        .zip(v)
+        .map(|(k, v)| format!("{k} = {v}"))
+        .collect();
+    let dir = out.join("runs").join(format!("point_{i:04}"));
+    match run_point(gpu, text, case_path, &grid.keys, v, &dir) {
+        Ok(p) => {
+            progress(&format!(
+                "{tag} ({}): penetration {:.3} mm{} in {:.1} s",
+                label.join(", "),
+                p.weld.penetration_depth_m * 1e3,
+                if p.weld.achieved { " (achieved)" } else { "" },
+                p.wall_s
+            ));
+            (csv_row(i, &p) + ",0,", false)
+        }
+        Err(e) => {
+            progress(&format!(
+                "{tag} ({}): failed (exit {}): {e}",
+                label.join(", "),
+                e.exit_code()
+            ));
+            (failed_row(i, v, &e), true)
+        }
+    }
 }
 
 pub fn read_points(path: &Path) -> Result<(String, Vec<Row>)> {

@@ -27,18 +27,7 @@ pub fn tune(
     out: &Path,
     progress: &dyn Fn(&str),
 ) -> Result<Tuned> {
-    if target.is_nan() || target <= 0.0 {
-        return Err(Error::invalid(
-            "--target-depth",
-            format!("must be > 0, got {target}"),
-        ));
-    }
-    if tolerance.is_nan() || tolerance <= 0.0 {
-        return Err(Error::invalid(
-            "--tolerance",
-            format!("must be > 0, got {tolerance}"),
-        ));
-    }
+    check_target(target, tolerance)?;
     let (key, lo, hi, _) = keys::parse_vary(vary, false)?;
     let text = super::case_text(case_path, sets)?;
     let keys = vec![key.clone()];
@@ -60,18 +49,8 @@ pub fn tune(
     let (mut a, mut b) = (lo, hi);
     let mut fa = eval(a, &mut runs)?;
     let mut fb = eval(b, &mut runs)?;
-    let best = |runs: &[Point]| {
-        runs.iter()
-            .min_by(|x, y| {
-                (x.weld.penetration_depth_m - target)
-                    .abs()
-                    .total_cmp(&(y.weld.penetration_depth_m - target).abs())
-            })
-            .map(|p| (p.values[0], p.weld.penetration_depth_m))
-            .unwrap()
-    };
     if fa * fb > 0.0 {
-        let (v, d) = best(&runs);
+        let (v, d) = closest(&runs, target);
         progress(&format!(
             "the target depth is not between the depths at the ends ({:.3} and {:.3} mm): widen the range",
             (fa + target) * 1e3,
@@ -102,8 +81,47 @@ pub fn tune(
         }
         (b, fb) = (c, fc);
     }
-    let (value, depth) = best(&runs);
+    let (value, depth) = closest(&runs, target);
     let converged = (depth - target).abs() <= tolerance;
+    write_runs(out, &key, &runs)?;
+    Ok(Tuned {
+        value,
+        depth,
+        runs,
+        converged,
+    })
+}
+
+fn check_target(target: f64, tolerance: f64) -> Result<()> {
+    if target.is_nan() || target <= 0.0 {
+        return Err(Error::invalid(
+            "--target-depth",
+            format!("must be > 0, got {target}"),
+        ));
+    }
+    if tolerance.is_nan() || tolerance <= 0.0 {
+        return Err(Error::invalid(
+            "--tolerance",
+            format!("must be > 0, got {tolerance}"),
+        ));
+    }
+    Ok(())
+}
+
+/// The run's value and depth that came closest to the target.
+fn closest(runs: &[Point], target: f64) -> (f64, f64) {
+    runs.iter()
+        .min_by(|x, y| {
+            (x.weld.penetration_depth_m - target)
+                .abs()
+                .total_cmp(&(y.weld.penetration_depth_m - target).abs())
+        })
+        .map(|p| (p.values[0], p.weld.penetration_depth_m))
+        .unwrap()
+}
+
+/// tune.csv: each run's value and depth.
+fn write_runs(out: &Path, key: &str, runs: &[Point]) -> Result<()> {
     let mut csv = format!("run,{key},penetration_depth_m\n");
     for (k, p) in runs.iter().enumerate() {
         csv += &format!(
@@ -119,10 +137,5 @@ pub fn tune(
     })?;
     let path = out.join("tune.csv");
     crate::output::write_atomic(&path, csv.as_bytes())?;
-    Ok(Tuned {
-        value,
-        depth,
-        runs,
-        converged,
-    })
+    Ok(())
 }
