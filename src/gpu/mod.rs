@@ -9,6 +9,7 @@ pub mod recorder;
 pub mod scan;
 pub mod shaders;
 pub mod shared_struct;
+pub mod stages;
 
 pub use context::Gpu;
 pub use kernel::{Bindings, Kernel, Res};

@@ -60,6 +60,8 @@ pub struct Recorder<'g> {
     encoder: wgpu::CommandEncoder,
     timer: Option<&'g Timer>,
     labels: Vec<String>,
+    /// the stage being recorded (gpu::stages): dispatches are named by it, else by kernel
+    stage: Option<&'static str>,
 }
 
 /// Timestamp resources, made once per [`Gpu`] user that wants profiles.
@@ -125,6 +127,7 @@ impl<'g> Recorder<'g> {
             encoder,
             timer,
             labels: Vec::new(),
+            stage: None,
         }
     }
 
@@ -154,7 +157,10 @@ impl<'g> Recorder<'g> {
         let slot = self.labels.len() as u32;
         let timestamp_writes = match self.timer.and_then(|t| t.timing.as_ref()) {
             Some(t) if 2 * slot + 1 < MAX_QUERIES => {
-                self.labels.push(kernel.name.clone());
+                self.labels.push(
+                    self.stage
+                        .map_or_else(|| kernel.name.clone(), str::to_owned),
+                );
                 Some(wgpu::ComputePassTimestampWrites {
                     query_set: &t.set,
                     beginning_of_pass_write_index: Some(2 * slot),
@@ -166,7 +172,7 @@ impl<'g> Recorder<'g> {
         let mut pass = self
             .encoder
             .begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some(&kernel.name),
+                label: Some(self.stage.unwrap_or(&kernel.name)),
                 timestamp_writes,
             });
         pass.set_pipeline(kernel.pipeline());
@@ -174,6 +180,11 @@ impl<'g> Recorder<'g> {
             pass.set_bind_group(*g, bg, &[]);
         }
         pass.dispatch_workgroups(groups.0, groups.1, groups.2);
+    }
+
+    /// Names the dispatches that follow by `stage` (None: by their kernel).
+    pub fn set_stage(&mut self, stage: Option<&'static str>) {
+        self.stage = stage;
     }
 
     pub fn copy(&mut self, src: &wgpu::Buffer, dst: &wgpu::Buffer, bytes: u64) {
@@ -211,6 +222,7 @@ impl<'g> Recorder<'g> {
             mut encoder,
             timer,
             labels,
+            ..
         } = self;
         let n = labels.len() as u32;
         let timing = timer.and_then(|t| t.timing.as_ref().map(|x| (t, x)));

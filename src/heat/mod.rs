@@ -4,6 +4,7 @@
 pub mod gpu_types;
 pub mod params;
 pub mod solver;
+pub mod stages;
 pub mod step_control;
 
 pub use solver::HeatSolver;

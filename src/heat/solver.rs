@@ -12,6 +12,7 @@
 
 use super::gpu_types::{self, Solver};
 use super::params::{body_boxes, heat_params};
+use super::stages::{self, Stage};
 use super::{StepStats, PASS_TOLERANCE_K};
 use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
@@ -23,17 +24,6 @@ use bytemuck::bytes_of;
 use std::rc::Rc;
 
 mod benchmark;
-
-/// One workgroup of the `mode` pipeline of a kernel that runs in several modes (the ledger, the
-/// solver's reductions).
-fn one_group<M: Mode>(
-    rec: &mut Recorder,
-    kernels: &PerMode<M, Rc<Kernel>>,
-    bindings: &PerMode<M, Bindings>,
-    mode: M,
-) {
-    rec.dispatch_groups(&kernels[mode], &bindings[mode], (1, 1, 1));
-}
 
 /// CG/Jacobi iterations recorded per submission before the solver state is read back.
 const BATCH: u32 = 8;
@@ -299,17 +289,13 @@ impl HeatSolver {
             .as_ref()
             .is_none_or(|b| b.coefficients.is_stale(&nb.list));
         self.refresh(gpu, st, nb);
-        let b = self.b.as_ref().unwrap();
         let mut rec = Recorder::new(gpu, timer);
-        if full || stale {
-            b.moments.record(&mut rec, &self.k.moments);
-            b.geometry.record(&mut rec, &self.k.geometry);
+        let stages = if full || stale {
+            stages::PREPARE
         } else {
-            b.moments_near_melt
-                .record(&mut rec, &self.k.moments_near_melt);
-            b.geometry_near_melt
-                .record(&mut rec, &self.k.geometry_near_melt);
-        }
+            stages::PREPARE_NEAR_MELT
+        };
+        self.run(&mut rec, stages);
         rec.submit();
     }
 
@@ -330,21 +316,12 @@ impl HeatSolver {
         mut rec: Recorder<'g>,
         timer: Option<&'g Timer>,
     ) -> (u32, f32, bool) {
-        {
-            let b = self.b.as_ref().unwrap();
-            rec.dispatch_reduce(&self.k.cg_init, &b.cg_init, self.n);
-            one_group(
-                &mut rec,
-                &self.k.cg_reduce,
-                &b.cg_reduce,
-                SolveReduce::Start,
-            );
-        }
+        self.run(&mut rec, stages::SOLVE_START);
         let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
         let mut recorded = 0;
         loop {
             for _ in 0..batch {
-                self.record_iteration(&mut rec);
+                self.run(&mut rec, self.iteration());
             }
             recorded += batch;
             let bytes = std::mem::size_of::<Solver>() as u64;
@@ -393,34 +370,26 @@ impl HeatSolver {
         self.refresh(gpu, st, nb);
         let mut stats = StepStats::default();
         let mut rec = Recorder::new(gpu, timer);
-        {
-            let b = self.b.as_ref().unwrap();
-            if !self.owns_clock {
-                one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::FlowTime);
-            }
-            rec.dispatch_reduce(&self.k.beam_share, &b.beam_share, self.n);
-            one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::BeamIn);
-        }
+        let opening = if self.owns_clock {
+            stages::OPENING
+        } else {
+            stages::OPENING_AFTER_FLOW
+        };
+        self.run(&mut rec, opening);
         for pass in 0..self.max_passes {
-            {
-                let b = self.b.as_ref().unwrap();
-                rec.dispatch(&self.k.state, &b.state, self.n);
-                // chi_ij once a step, at its start; later passes rebuild only what H(T)'s
-                // linearisation changes
-                if pass == 0 {
-                    b.coefficients.record(&mut rec, &self.k.coefficients);
-                } else {
-                    b.relinearise.record(&mut rec, &self.k.relinearise);
-                }
-            }
+            let system = if pass == 0 {
+                stages::FIRST_PASS
+            } else {
+                stages::LATER_PASS
+            };
+            self.run(&mut rec, system);
             let (iters, residual, converged) = self.solve(gpu, rec, timer);
             stats.unconverged_solves += u32::from(!converged);
             stats.iterations += iters;
             stats.residual = residual;
             stats.passes = pass + 1;
-            let b = self.b.as_ref().unwrap();
             let mut r2 = Recorder::new(gpu, timer);
-            r2.dispatch_reduce(&self.k.update, &b.update, self.n);
+            self.run(&mut r2, stages::PASS_END);
             let bytes = self.n_partials as u64 * 16;
             r2.copy(&self.partials, self.partial_staging.buffer(), bytes);
             r2.submit();
@@ -435,16 +404,11 @@ impl HeatSolver {
             });
             rec = Recorder::new(gpu, timer);
             if stats.mismatch <= PASS_TOLERANCE_K || pass + 1 == self.max_passes {
-                one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::Boundary);
-                b.exchange.record(&mut rec, &self.k.exchange);
+                self.run(&mut rec, stages::AFTER_LAST_PASS);
                 break;
             }
         }
-        let b = self.b.as_ref().unwrap();
-        rec.dispatch_reduce(&self.k.time_error, &b.time_error, self.n);
-        one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::TimeError);
-        rec.dispatch_reduce(&self.k.finish, &b.finish, self.n);
-        one_group(&mut rec, &self.k.ledger, &b.ledger, Ledger::AfterStep);
+        self.run(&mut rec, stages::CLOSING);
         let bytes = std::mem::size_of::<SimState>() as u64;
         rec.copy(&self.sim, self.sim_staging.buffer(), bytes);
         rec.submit();
@@ -456,28 +420,44 @@ impl HeatSolver {
         stats
     }
 
-    fn record_iteration(&self, rec: &mut Recorder) {
-        let b = self.b.as_ref().unwrap();
-        let k = &self.k;
+    /// One iteration of the configured linear solver.
+    fn iteration(&self) -> &'static [Stage] {
         match self.kind {
-            Kind::Cg => {
-                b.spmv.record(rec, &k.spmv);
-                rec.dispatch_reduce(&k.dot, &b.dot, self.n);
-                one_group(rec, &k.cg_reduce, &b.cg_reduce, SolveReduce::CgAlpha);
-                rec.dispatch_reduce(&k.cg_update, &b.cg_update, self.n);
-                one_group(rec, &k.cg_reduce, &b.cg_reduce, SolveReduce::CgBeta);
-                rec.dispatch(&k.direction, &b.direction, self.n);
-            }
-            Kind::Jacobi => {
-                b.jacobi_sweep.record(rec, &k.jacobi_sweep);
-                rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, self.n);
-                one_group(
-                    &mut *rec,
-                    &k.cg_reduce,
-                    &b.cg_reduce,
-                    SolveReduce::JacobiNorm,
-                );
-            }
+            Kind::Cg => stages::CG_ITERATION,
+            Kind::Jacobi => stages::JACOBI_ITERATION,
+        }
+    }
+
+    /// Records `list`, each stage under its name (the profile's rows).
+    fn run(&self, rec: &mut Recorder, list: &[Stage]) {
+        crate::gpu::stages::run(rec, list, |rec, s| self.record(rec, s));
+    }
+
+    /// One stage: its kernel, bindings and dispatch size.
+    fn record(&self, rec: &mut Recorder, stage: Stage) {
+        let (k, b, n) = (&self.k, self.b.as_ref().unwrap(), self.n);
+        match stage {
+            Stage::Ledger(m) => rec.dispatch_groups(&k.ledger[m], &b.ledger[m], (1, 1, 1)),
+            Stage::Reduce(m) => rec.dispatch_groups(&k.cg_reduce[m], &b.cg_reduce[m], (1, 1, 1)),
+            Stage::BeamShare => rec.dispatch_reduce(&k.beam_share, &b.beam_share, n),
+            Stage::State => rec.dispatch(&k.state, &b.state, n),
+            Stage::Coefficients => b.coefficients.record(rec, &k.coefficients),
+            Stage::Relinearise => b.relinearise.record(rec, &k.relinearise),
+            Stage::SolveInit => rec.dispatch_reduce(&k.cg_init, &b.cg_init, n),
+            Stage::Product => b.spmv.record(rec, &k.spmv),
+            Stage::Dot => rec.dispatch_reduce(&k.dot, &b.dot, n),
+            Stage::CgUpdate => rec.dispatch_reduce(&k.cg_update, &b.cg_update, n),
+            Stage::Direction => rec.dispatch(&k.direction, &b.direction, n),
+            Stage::JacobiSweep => b.jacobi_sweep.record(rec, &k.jacobi_sweep),
+            Stage::JacobiNorm => rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, n),
+            Stage::Update => rec.dispatch_reduce(&k.update, &b.update, n),
+            Stage::Exchange => b.exchange.record(rec, &k.exchange),
+            Stage::TimeError => rec.dispatch_reduce(&k.time_error, &b.time_error, n),
+            Stage::Finish => rec.dispatch_reduce(&k.finish, &b.finish, n),
+            Stage::Moments => b.moments.record(rec, &k.moments),
+            Stage::Geometry => b.geometry.record(rec, &k.geometry),
+            Stage::MomentsNearMelt => b.moments_near_melt.record(rec, &k.moments_near_melt),
+            Stage::GeometryNearMelt => b.geometry_near_melt.record(rec, &k.geometry_near_melt),
         }
     }
 

@@ -1,10 +1,9 @@
 //! The heat solver's benchmark entry: the linear solver's iterations timed alone.
 
-use super::{heat_params, one_group, HeatSolver, Solver};
+use super::{heat_params, stages, HeatSolver, Solver};
 use crate::case::Case;
 use crate::gpu::{buffer, Gpu, Recorder};
 use crate::neighbours::Neighbours;
-use crate::shared_constants::{Ledger, SolveReduce};
 use crate::state::ParticleState;
 
 impl HeatSolver {
@@ -23,15 +22,11 @@ impl HeatSolver {
         never.tolerance2 = 0.0;
         never.max_iterations = u32::MAX;
         buffer::write(gpu, &self.heat_params, &[never]);
-        let b = self.b.as_ref().unwrap();
-        let k = &self.k;
+        // The step's own opening lists, up to the solve's start.
         let mut rec = Recorder::new(gpu, None);
-        rec.dispatch_reduce(&k.beam_share, &b.beam_share, self.n);
-        one_group(&mut rec, &k.ledger, &b.ledger, Ledger::BeamIn);
-        rec.dispatch(&k.state, &b.state, self.n);
-        b.coefficients.record(&mut rec, &k.coefficients);
-        rec.dispatch_reduce(&k.cg_init, &b.cg_init, self.n);
-        one_group(&mut rec, &k.cg_reduce, &b.cg_reduce, SolveReduce::Start);
+        for list in [stages::OPENING, stages::FIRST_PASS, stages::SOLVE_START] {
+            self.run(&mut rec, list);
+        }
         rec.copy(&self.solver, self.solver_staging.buffer(), 32);
         rec.submit();
         let s: Solver = self.solver_staging.read::<Solver>(gpu, 32)[0];
@@ -42,7 +37,7 @@ impl HeatSolver {
         let start = std::time::Instant::now();
         let mut rec = Recorder::new(gpu, None);
         for _ in 0..iterations {
-            self.record_iteration(&mut rec);
+            self.run(&mut rec, self.iteration());
         }
         rec.submit();
         gpu.wait();

@@ -1,0 +1,133 @@
+//! The heat step as data. Every dispatch the heat solver makes is a [`Stage`]; a step is the
+//! lists below, run in order by `gpu::stages::run` (`HeatSolver::step` picks the lists,
+//! `HeatSolver::record` maps a stage to its kernel, bindings and size). A new stage is its
+//! WGSL file, a variant here with its name, its entry in a list and its arm in `record`.
+//!
+//! ```text
+//! step:    OPENING (AFTER_FLOW: the step covers the flow time since the last)
+//!          passes: FIRST_PASS or LATER_PASS, solve (SOLVE_START, then CG_ITERATION or
+//!                  JACOBI_ITERATION in batches until converged), PASS_END
+//!                  ... until T(H) agrees with the solved T: AFTER_LAST_PASS
+//!          CLOSING
+//! prepare: PREPARE (everywhere) or PREPARE_NEAR_MELT (where the melt moves)
+//! ```
+
+use crate::shared_constants::{Ledger, SolveReduce};
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// one-thread bookkeeping of the step (heat_ledger.wgsl, one pipeline per mode)
+    Ledger(Ledger),
+    /// each particle's share of the beam's power (beam_share.wgsl)
+    BeamShare,
+    /// T(H), the capacities and the phase of each particle (heat_state.wgsl)
+    State,
+    /// the pairs' conductances at the step's start and the system (heat_coefficients.wgsl)
+    Coefficients,
+    /// a later pass's capacities and right-hand side with the conductances kept
+    /// (heat_relinearise.wgsl)
+    Relinearise,
+    /// the linear solve's start: x = 0, r = b, z = M^-1 r (cg_init.wgsl)
+    SolveInit,
+    /// one-thread fold of the solve's partial sums (cg_reduce.wgsl, one pipeline per mode)
+    Reduce(SolveReduce),
+    /// q = A p (cg_spmv.wgsl)
+    Product,
+    /// p.q partials (cg_dot.wgsl)
+    Dot,
+    /// x += alpha p, r -= alpha q, z = M^-1 r and the r.z partials (cg_update.wgsl)
+    CgUpdate,
+    /// p = z + beta p (cg_direction.wgsl)
+    Direction,
+    /// one Jacobi sweep (jacobi_sweep.wgsl)
+    JacobiSweep,
+    /// the sweep's change partials (jacobi_norm.wgsl)
+    JacobiNorm,
+    /// H += c x and the pass's mismatch partials (heat_update.wgsl)
+    Update,
+    /// the energy exchanged with fixed-temperature bodies (heat_exchange.wgsl)
+    Exchange,
+    /// the step's time-error partials (heat_error.wgsl)
+    TimeError,
+    /// evaporation, the peak temperature (heat_finish.wgsl)
+    Finish,
+    /// free-surface moments and the pairs' geometric conductances (heat_moments.wgsl,
+    /// heat_geometry.wgsl): everywhere, or only near moving particles
+    Moments,
+    Geometry,
+    MomentsNearMelt,
+    GeometryNearMelt,
+}
+
+impl crate::gpu::stages::Stage for Stage {
+    fn name(self) -> &'static str {
+        match self {
+            Stage::Ledger(Ledger::BeamIn) => "heat_ledger:beam_in",
+            Stage::Ledger(Ledger::Boundary) => "heat_ledger:boundary",
+            Stage::Ledger(Ledger::AfterStep) => "heat_ledger:after_step",
+            Stage::Ledger(Ledger::FlowTime) => "heat_ledger:flow_time",
+            Stage::Ledger(Ledger::TimeError) => "heat_ledger:time_error",
+            Stage::BeamShare => "beam_share",
+            Stage::State => "heat_state",
+            Stage::Coefficients => "heat_coefficients",
+            Stage::Relinearise => "heat_relinearise",
+            Stage::SolveInit => "cg_init",
+            Stage::Reduce(SolveReduce::Start) => "cg_reduce:start",
+            Stage::Reduce(SolveReduce::CgAlpha) => "cg_reduce:alpha",
+            Stage::Reduce(SolveReduce::CgBeta) => "cg_reduce:beta",
+            Stage::Reduce(SolveReduce::JacobiNorm) => "cg_reduce:jacobi_norm",
+            Stage::Product => "cg_spmv",
+            Stage::Dot => "cg_dot",
+            Stage::CgUpdate => "cg_update",
+            Stage::Direction => "cg_direction",
+            Stage::JacobiSweep => "jacobi_sweep",
+            Stage::JacobiNorm => "jacobi_norm",
+            Stage::Update => "heat_update",
+            Stage::Exchange => "heat_exchange",
+            Stage::TimeError => "heat_error",
+            Stage::Finish => "heat_finish",
+            Stage::Moments => "heat_moments",
+            Stage::Geometry => "heat_geometry",
+            Stage::MomentsNearMelt => "heat_moments:near_melt",
+            Stage::GeometryNearMelt => "heat_geometry:near_melt",
+        }
+    }
+}
+
+/// Before the passes: the beam's power shared over the cone and booked.
+pub const OPENING: &[Stage] = &[Stage::BeamShare, Stage::Ledger(Ledger::BeamIn)];
+/// The same after flow steps: first the step's length, the flow time since the last heat step.
+pub const OPENING_AFTER_FLOW: &[Stage] = &[
+    Stage::Ledger(Ledger::FlowTime),
+    Stage::BeamShare,
+    Stage::Ledger(Ledger::BeamIn),
+];
+/// The first pass's system: conductances once a step, at its start.
+pub const FIRST_PASS: &[Stage] = &[Stage::State, Stage::Coefficients];
+/// A later pass's: only what the linearisation of H(T) changes.
+pub const LATER_PASS: &[Stage] = &[Stage::State, Stage::Relinearise];
+pub const SOLVE_START: &[Stage] = &[Stage::SolveInit, Stage::Reduce(SolveReduce::Start)];
+pub const CG_ITERATION: &[Stage] = &[
+    Stage::Product,
+    Stage::Dot,
+    Stage::Reduce(SolveReduce::CgAlpha),
+    Stage::CgUpdate,
+    Stage::Reduce(SolveReduce::CgBeta),
+    Stage::Direction,
+];
+pub const JACOBI_ITERATION: &[Stage] = &[
+    Stage::JacobiSweep,
+    Stage::JacobiNorm,
+    Stage::Reduce(SolveReduce::JacobiNorm),
+];
+/// After each pass's solve; its mismatch partials are read back.
+pub const PASS_END: &[Stage] = &[Stage::Update];
+pub const AFTER_LAST_PASS: &[Stage] = &[Stage::Ledger(Ledger::Boundary), Stage::Exchange];
+pub const CLOSING: &[Stage] = &[
+    Stage::TimeError,
+    Stage::Ledger(Ledger::TimeError),
+    Stage::Finish,
+    Stage::Ledger(Ledger::AfterStep),
+];
+pub const PREPARE: &[Stage] = &[Stage::Moments, Stage::Geometry];
+pub const PREPARE_NEAR_MELT: &[Stage] = &[Stage::MomentsNearMelt, Stage::GeometryNearMelt];
