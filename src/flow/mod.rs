@@ -2,5 +2,6 @@
 
 pub mod gpu_types;
 pub mod solver;
+pub mod stages;
 
 pub use solver::{BatchEnd, FlowFault, FlowSolver};

@@ -8,6 +8,7 @@
 //! the melt pool.
 
 use super::gpu_types::{flow_params, FlowParams};
+use super::stages::{self, At, Stage};
 use crate::case::{spec::DensityMethod, spec::Integrator, Case};
 use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
@@ -292,7 +293,7 @@ impl FlowSolver {
     ) {
         self.refresh(gpu, st, nb, heat);
         let mut rec = Recorder::new(gpu, None);
-        rec.dispatch(&self.k.phase, &self.b.as_ref().unwrap().phase, self.n);
+        self.run_stages(&mut rec, &[Stage::Phase]);
         rec.submit();
         self.phases_changed(gpu, st, nb, heat);
     }
@@ -307,16 +308,8 @@ impl FlowSolver {
         heat: &HeatSolver,
     ) {
         self.refresh(gpu, st, nb, heat);
-        let b = self.b.as_ref().unwrap();
         let mut rec = Recorder::new(gpu, None);
-        b.near.record(&mut rec, &self.k.near);
-        rec.clear(&self.mark_mobile);
-        rec.clear(&self.mark_wall);
-        rec.dispatch(&self.k.mark, &b.mark, self.n);
-        for s in &self.scans {
-            s.record(&mut rec, &self.scan_kernels);
-        }
-        rec.dispatch(&self.k.scatter, &b.scatter, self.n);
+        self.run_stages(&mut rec, stages::COMPACTION);
         rec.copy_range(
             &self.mark_mobile,
             self.n as u64 * 4,
@@ -398,35 +391,58 @@ impl FlowSolver {
         self.phases_changed(gpu, st, nb, heat);
     }
 
-    /// The rates (density, wall pressure, pressure, forces) before (k = 0) or after (k = 1) the
-    /// clock in a step.
-    fn record_rates(&self, rec: &mut Recorder, k: usize) {
-        let b = self.b.as_ref().unwrap();
-        let sb = self.sb.as_ref().unwrap();
-        if self.summation {
-            sb.density[k].record(rec, self.k.density.pick(k));
-        }
-        rec.dispatch(self.k.eos.pick(k), &b.eos[k], self.mobile);
-        sb.wall[k].record(rec, self.k.wall.pick(k));
-        if let (Some(t), Some(nb)) = (&self.k.normal, &sb.normal) {
-            nb[k].record(rec, t.pick(k));
-        }
-        sb.forces[k].record(rec, self.k.forces.pick(k));
-    }
-
     /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
     /// `first` step (the state may have changed since: a heat step, a rebuild's reordering),
     /// later steps reuse the rates the last corrector evaluation left in `acc`.
     fn record_step(&self, rec: &mut Recorder, first: bool) {
-        let b = self.b.as_ref().unwrap();
         if first || !self.verlet {
-            self.record_rates(rec, 0);
+            self.run_stages(rec, stages::RATES);
         }
-        rec.dispatch_reduce(&self.k.dt, &b.dt, self.mobile);
-        rec.dispatch_groups(&self.k.clock, &b.clock, (1, 1, 1));
-        rec.dispatch(&self.k.predict, &b.predict, self.mobile);
-        self.record_rates(rec, 1);
-        rec.dispatch(&self.k.correct, &b.correct, self.mobile);
+        self.run_stages(rec, stages::ADVANCE);
+    }
+
+    /// Records `list`, each stage under its name (the profile's rows).
+    fn run_stages(&self, rec: &mut Recorder, list: &[Stage]) {
+        crate::gpu::stages::run(rec, list, |rec, s| self.record(rec, s));
+    }
+
+    /// One stage: its kernel, bindings and dispatch size; nothing for a stage the scene does
+    /// not run.
+    fn record(&self, rec: &mut Recorder, stage: Stage) {
+        let (k, b, n, m) = (&self.k, self.b.as_ref().unwrap(), self.n, self.mobile);
+        let sb = || self.sb.as_ref().unwrap();
+        let half = |at: At| (at == At::Predicted) as usize;
+        match stage {
+            Stage::Density(at) if self.summation => {
+                sb().density[half(at)].record(rec, k.density.pick(half(at)))
+            }
+            Stage::Density(_) => {}
+            Stage::Eos(at) => rec.dispatch(k.eos.pick(half(at)), &b.eos[half(at)], m),
+            Stage::WallPressure(at) => sb().wall[half(at)].record(rec, k.wall.pick(half(at))),
+            Stage::Normal(at) => {
+                if let (Some(t), Some(nb)) = (&k.normal, &sb().normal) {
+                    nb[half(at)].record(rec, t.pick(half(at)));
+                }
+            }
+            Stage::Forces(at) => sb().forces[half(at)].record(rec, k.forces.pick(half(at))),
+            Stage::Dt => rec.dispatch_reduce(&k.dt, &b.dt, m),
+            Stage::Clock => rec.dispatch_groups(&k.clock, &b.clock, (1, 1, 1)),
+            Stage::Predict => rec.dispatch(&k.predict, &b.predict, m),
+            Stage::Correct => rec.dispatch(&k.correct, &b.correct, m),
+            Stage::Phase => rec.dispatch(&k.phase, &b.phase, n),
+            Stage::NearLiquid => b.near.record(rec, &k.near),
+            Stage::Mark => {
+                rec.clear(&self.mark_mobile);
+                rec.clear(&self.mark_wall);
+                rec.dispatch(&k.mark, &b.mark, n);
+            }
+            Stage::Scan => {
+                for s in &self.scans {
+                    s.record(rec, &self.scan_kernels);
+                }
+            }
+            Stage::Scatter => rec.dispatch(&k.scatter, &b.scatter, n),
+        }
     }
 
     /// Runs flow steps until the clock reaches `target` (s) or the lists need a rebuild, at most

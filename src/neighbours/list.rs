@@ -6,6 +6,7 @@
 
 pub use super::pages::PairArray;
 use super::pages::{new_page, page_label, Page, MAX_PAIR_BYTES};
+use super::stages::{Stage, LIST_COUNT, LIST_FILL};
 use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder, Res};
 use crate::sizes;
 use std::rc::Rc;
@@ -197,8 +198,11 @@ impl NeighbourList {
     /// must be known to size it.
     pub fn build(&mut self, gpu: &Gpu, timer: Option<&crate::gpu::Timer>) {
         let mut rec = Recorder::new(gpu, timer);
-        rec.dispatch(&self.count, &self.count_b, self.n);
-        self.scan.record(&mut rec, &self.scan_kernels);
+        crate::gpu::stages::run(&mut rec, LIST_COUNT, |rec, s| match s {
+            Stage::ListCount => rec.dispatch(&self.count, &self.count_b, self.n),
+            Stage::ListScan => self.scan.record(rec, &self.scan_kernels),
+            _ => unreachable!("{s:?} is not a stage of the list count"),
+        });
         rec.submit();
         let total = buffer::read::<u32>(gpu, &self.offsets, self.n as u64, 1)[0] as u64;
         self.entries = total;
@@ -220,7 +224,7 @@ impl NeighbourList {
         let fill = self.fill.clone();
         let fill_b = self.bind_pairs(gpu, &fill, &self.fill_resources());
         let mut rec = Recorder::new(gpu, timer);
-        fill_b.record(&mut rec, &fill);
+        crate::gpu::stages::run(&mut rec, LIST_FILL, |rec, _| fill_b.record(rec, &fill));
         rec.submit();
     }
 

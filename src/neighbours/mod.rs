@@ -6,6 +6,7 @@ pub mod list;
 mod pages;
 pub mod params;
 mod sort;
+pub mod stages;
 
 pub use grid::Grid;
 pub use list::{Chunk, NeighbourList};

@@ -1,5 +1,6 @@
 //! Counting sort of particles into cells, and the reordering of particle arrays into cell order.
 
+use super::stages::{Stage, CELL_SORT};
 use crate::gpu::{scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder};
 use crate::sizes;
 use std::rc::Rc;
@@ -133,14 +134,25 @@ impl CellSort {
     /// Records the sort: cell counts, their scan into `cell_start`, the permutation, and the
     /// reordering of every registered array.
     pub fn record(&self, rec: &mut Recorder) {
-        rec.clear(&self.cell_start);
-        rec.dispatch(&self.count, &self.count_b, self.n);
-        self.scan.record(rec, &self.scan_kernels);
-        rec.dispatch(&self.scatter, &self.scatter_b, self.n);
-        rec.dispatch(&self.sort_within, &self.sort_b, self.cells);
-        for r in &self.reordered {
-            rec.dispatch(&r.gather, &r.bindings, r.words);
-            rec.copy(&self.scratch, &r.target, r.bytes);
+        crate::gpu::stages::run(rec, CELL_SORT, |rec, s| self.record_stage(rec, s));
+    }
+
+    fn record_stage(&self, rec: &mut Recorder, stage: Stage) {
+        match stage {
+            Stage::CellCount => {
+                rec.clear(&self.cell_start);
+                rec.dispatch(&self.count, &self.count_b, self.n);
+            }
+            Stage::CellScan => self.scan.record(rec, &self.scan_kernels),
+            Stage::CellScatter => rec.dispatch(&self.scatter, &self.scatter_b, self.n),
+            Stage::SortWithinCells => rec.dispatch(&self.sort_within, &self.sort_b, self.cells),
+            Stage::Gather => {
+                for r in &self.reordered {
+                    rec.dispatch(&r.gather, &r.bindings, r.words);
+                    rec.copy(&self.scratch, &r.target, r.bytes);
+                }
+            }
+            _ => unreachable!("{stage:?} is not a stage of the cell sort"),
         }
     }
 }
