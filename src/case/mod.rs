@@ -5,6 +5,7 @@ pub mod material;
 mod resolved;
 pub mod spec;
 mod spec_flow;
+pub mod steps;
 mod validate;
 mod validate_cost;
 mod validate_material;

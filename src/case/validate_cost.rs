@@ -2,8 +2,8 @@
 //! step counts come from the same estimates `check` prints; a case past the limits is refused
 //! with what it would take and the key that makes it so.
 
+use super::steps;
 use super::validate::{Case, Checker};
-use crate::estimate;
 
 /// Most heat steps a case may need: at ~1 ms a step on the fastest GPU, about three hours.
 pub const MAX_HEAT_STEPS: f64 = 1e7;
@@ -17,7 +17,7 @@ pub(super) fn check_cost(c: &mut Checker, case: &Case) {
     let particles = case.particles() as f64;
     let mut steps = 0.0f64;
     if case.spec.physics.conduction {
-        let (dt, limit) = estimate::heat_dt_and_limit(case);
+        let (dt, limit) = steps::heat_dt_and_limit(case);
         let heat = (n.end_time / dt).ceil();
         steps = heat;
         if heat > MAX_HEAT_STEPS {
@@ -33,7 +33,7 @@ pub(super) fn check_cost(c: &mut Checker, case: &Case) {
         }
     }
     if case.spec.physics.flow {
-        let dt = estimate::flow_dt(case);
+        let dt = steps::flow_dt(case);
         let flow = (n.end_time / dt).ceil();
         steps = steps.max(flow);
         if flow > MAX_FLOW_STEPS {
@@ -47,7 +47,7 @@ pub(super) fn check_cost(c: &mut Checker, case: &Case) {
                 format!(
                     "gives a flow step of {dt:.3e} s (sound speed {:.3e} m/s): {flow:.3e} steps \
                      to numerics.end_time = {} s, more than the {MAX_FLOW_STEPS:e} a run may take",
-                    estimate::sound_speed(case),
+                    steps::sound_speed(case),
                     n.end_time
                 ),
             );
@@ -66,8 +66,8 @@ pub(super) fn check_cost(c: &mut Checker, case: &Case) {
 }
 
 /// The key that sets a heat step limited by `limit`.
-fn heat_step_key(case: &Case, limit: estimate::HeatStepLimit) -> &'static str {
-    use estimate::HeatStepLimit::*;
+fn heat_step_key(case: &Case, limit: steps::HeatStepLimit) -> &'static str {
+    use steps::HeatStepLimit::*;
     match limit {
         Fixed => "numerics.heat_dt",
         // The axis moves beam_step_fraction of the spot radius per step.

@@ -8,7 +8,7 @@
 //! the melt pool.
 
 use super::gpu_types::{flow_params, FlowParams};
-use super::stages::{self, At, Stage};
+use super::stages::{self, At, Stage, Twice};
 use crate::case::{spec::DensityMethod, spec::Integrator, Case};
 use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
@@ -26,39 +26,6 @@ const FLAG_ERROR: usize = flow_flags::ERROR as usize;
 const FLAG_PARTICLE: usize = flow_flags::PARTICLE as usize;
 const FLAG_TARGET: usize = flow_flags::TARGET as usize;
 const FLAG_OUTFLOWS: usize = flow_flags::OUTFLOWS as usize;
-
-/// A kernel used before and after the clock in a step: two pipelines.
-struct Twice {
-    before: Rc<Kernel>,
-    after: Rc<Kernel>,
-}
-
-impl Twice {
-    fn new(gpu: &Gpu, stage: &str) -> Twice {
-        Twice::with(gpu, stage, &[])
-    }
-
-    /// With further pipeline constants (the physics a stage includes).
-    fn with(gpu: &Gpu, stage: &str, constants: &[(&str, f64)]) -> Twice {
-        let pick = |after: f64| {
-            let mut c = vec![("AFTER_CLOCK", after)];
-            c.extend_from_slice(constants);
-            gpu.kernel(stage, &c)
-        };
-        Twice {
-            before: pick(0.0),
-            after: pick(1.0),
-        }
-    }
-
-    fn pick(&self, k: usize) -> &Rc<Kernel> {
-        if k == 0 {
-            &self.before
-        } else {
-            &self.after
-        }
-    }
-}
 
 struct Kernels {
     eos: Twice,
@@ -269,7 +236,10 @@ impl FlowSolver {
         let pool = self.pool(st, nb, heat);
         let one = |k: &Kernel| k.bind(gpu, &pool);
         let b = Bound {
-            eos: [one(&self.k.eos.before), one(&self.k.eos.after)],
+            eos: [
+                one(self.k.eos.at(At::Start)),
+                one(self.k.eos.at(At::Predicted)),
+            ],
             dt: one(&self.k.dt),
             clock: one(&self.k.clock),
             predict: one(&self.k.predict),
@@ -357,9 +327,9 @@ impl FlowSolver {
         let both = |t: &Twice, idx: &[u32], n: u32| {
             [
                 nb.list
-                    .bind_pairs_subset(gpu, &t.before, &pool, subset(chunked, idx, n)),
+                    .bind_pairs_subset(gpu, t.at(At::Start), &pool, subset(chunked, idx, n)),
                 nb.list
-                    .bind_pairs_subset(gpu, &t.after, &pool, subset(chunked, idx, n)),
+                    .bind_pairs_subset(gpu, t.at(At::Predicted), &pool, subset(chunked, idx, n)),
             ]
         };
         self.sb = Some(SubsetBound {
@@ -414,17 +384,17 @@ impl FlowSolver {
         let half = |at: At| (at == At::Predicted) as usize;
         match stage {
             Stage::Density(at) if self.summation => {
-                sb().density[half(at)].record(rec, k.density.pick(half(at)))
+                sb().density[half(at)].record(rec, k.density.at(at))
             }
             Stage::Density(_) => {}
-            Stage::Eos(at) => rec.dispatch(k.eos.pick(half(at)), &b.eos[half(at)], m),
-            Stage::WallPressure(at) => sb().wall[half(at)].record(rec, k.wall.pick(half(at))),
+            Stage::Eos(at) => rec.dispatch(k.eos.at(at), &b.eos[half(at)], m),
+            Stage::WallPressure(at) => sb().wall[half(at)].record(rec, k.wall.at(at)),
             Stage::Normal(at) => {
                 if let (Some(t), Some(nb)) = (&k.normal, &sb().normal) {
-                    nb[half(at)].record(rec, t.pick(half(at)));
+                    nb[half(at)].record(rec, t.at(at));
                 }
             }
-            Stage::Forces(at) => sb().forces[half(at)].record(rec, k.forces.pick(half(at))),
+            Stage::Forces(at) => sb().forces[half(at)].record(rec, k.forces.at(at)),
             Stage::Dt => rec.dispatch_reduce(&k.dt, &b.dt, m),
             Stage::Clock => rec.dispatch_groups(&k.clock, &b.clock, (1, 1, 1)),
             Stage::Predict => rec.dispatch(&k.predict, &b.predict, m),

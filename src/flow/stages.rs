@@ -12,6 +12,9 @@
 //! after a phase change:  COMPACTION (which particles move, which solids touch them)
 //! ```
 
+use crate::gpu::{Gpu, Kernel};
+use std::rc::Rc;
+
 /// Where a rate stage sits in a step: at its start, or at the predicted state after the
 /// clock (a pipeline each: the first waits on a pending rebuild, the second on a halt).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -99,3 +102,36 @@ pub const ADVANCE: &[Stage] = &[
     Stage::Correct,
 ];
 pub const COMPACTION: &[Stage] = &[Stage::NearLiquid, Stage::Mark, Stage::Scan, Stage::Scatter];
+
+/// A kernel used before and after the clock in a step: two pipelines.
+pub struct Twice {
+    before: Rc<Kernel>,
+    after: Rc<Kernel>,
+}
+
+impl Twice {
+    pub fn new(gpu: &Gpu, stage: &str) -> Twice {
+        Twice::with(gpu, stage, &[])
+    }
+
+    /// With further pipeline constants (the physics a stage includes).
+    pub fn with(gpu: &Gpu, stage: &str, constants: &[(&str, f64)]) -> Twice {
+        let pick = |after: f64| {
+            let mut c = vec![("AFTER_CLOCK", after)];
+            c.extend_from_slice(constants);
+            gpu.kernel(stage, &c)
+        };
+        Twice {
+            before: pick(0.0),
+            after: pick(1.0),
+        }
+    }
+
+    /// The pipeline of a stage at `at`.
+    pub fn at(&self, at: At) -> &Rc<Kernel> {
+        match at {
+            At::Start => &self.before,
+            At::Predicted => &self.after,
+        }
+    }
+}
