@@ -196,22 +196,12 @@ impl FlowSolver {
         nb: &'a Neighbours,
         heat: &'a HeatSolver,
     ) -> Vec<(&'static str, Res<'a>)> {
-        vec![
-            ("params", (&nb.params_buf).into()),
-            ("nbr_offset", (&nb.list.offsets).into()),
+        let mut pool = st.resources();
+        pool.extend(nb.resources());
+        pool.extend(heat.shared_resources());
+        pool.extend([
             ("flow", (&self.params_buf).into()),
             ("flow_flags", (&self.flags).into()),
-            ("materials", (&heat.materials).into()),
-            ("material_rows", (&heat.material_rows).into()),
-            ("sim", (&heat.sim).into()),
-            ("partials", (&heat.partials).into()),
-            ("pos", (&st.pos).into()),
-            ("vel", (&st.vel).into()),
-            ("info", (&st.info).into()),
-            ("thermal", (&st.thermal).into()),
-            ("enthalpy", (&st.enthalpy).into()),
-            ("id", (&st.id).into()),
-            ("rho_ref", (&st.rho_ref).into()),
             ("pc", (&self.pc).into()),
             ("acc", (&self.acc).into()),
             ("acc0", (&self.acc0).into()),
@@ -224,7 +214,8 @@ impl FlowSolver {
             ("mark_wall", (&self.mark_wall).into()),
             ("mobile_idx", (&self.mobile_idx).into()),
             ("wall_idx", (&self.wall_idx).into()),
-        ]
+        ]);
+        pool
     }
 
     fn refresh(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours, heat: &HeatSolver) {

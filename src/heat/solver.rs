@@ -184,22 +184,29 @@ impl HeatSolver {
     }
 
     /// Every named resource the heat kernels use.
+    /// What other stages bind of the heat solver: the materials, the clock and ledger, the
+    /// reduction partials.
+    pub fn shared_resources(&self) -> Vec<(&'static str, Res<'_>)> {
+        vec![
+            ("materials", (&self.materials).into()),
+            ("material_rows", (&self.material_rows).into()),
+            ("sim", (&self.sim).into()),
+            ("partials", (&self.partials).into()),
+        ]
+    }
+
     fn pool<'a>(
         &'a self,
         st: &'a ParticleState,
         nb: &'a Neighbours,
     ) -> Vec<(&'static str, Res<'a>)> {
-        vec![
-            ("params", (&nb.params_buf).into()),
-            ("cell_start", (&nb.sort.cell_start).into()),
-            ("nbr_offset", (&nb.list.offsets).into()),
-            ("materials", (&self.materials).into()),
-            ("material_rows", (&self.material_rows).into()),
+        let mut pool = st.resources();
+        pool.extend(nb.resources());
+        pool.extend(self.shared_resources());
+        pool.extend([
             ("heat", (&self.heat_params).into()),
             ("bodies", (&self.bodies).into()),
-            ("sim", (&self.sim).into()),
             ("solver", (&self.solver).into()),
-            ("partials", (&self.partials).into()),
             ("system", (&self.system).into()),
             ("guard", (&self.guard).into()),
             ("beam_share", (&self.beam_share).into()),
@@ -209,18 +216,8 @@ impl HeatSolver {
             ("x_next", (&self.z).into()),
             ("p", (&self.p).into()),
             ("q", (&self.q).into()),
-            ("pos", (&st.pos).into()),
-            ("vel", (&st.vel).into()),
-            ("enthalpy", (&st.enthalpy).into()),
-            ("enthalpy0", (&st.enthalpy0).into()),
-            ("info", (&st.info).into()),
-            ("thermal", (&st.thermal).into()),
-            ("peak", (&st.peak).into()),
-            ("corr", (&st.corr).into()),
-            ("corr_cross", (&st.corr_cross).into()),
-            ("exchange", (&st.exchange).into()),
-            ("dh_prev", (&st.dh_prev).into()),
-        ]
+        ]);
+        pool
     }
 
     /// (Re)binds after the neighbour list changed; reallocates the per-pair coefficients.

@@ -49,6 +49,15 @@ impl Neighbours {
         }
     }
 
+    /// The grid's parameters, cell starts and list offsets by their WGSL names.
+    pub fn resources(&self) -> Vec<(&'static str, crate::gpu::Res<'_>)> {
+        vec![
+            ("params", (&self.params_buf).into()),
+            ("cell_start", (&self.sort.cell_start).into()),
+            ("nbr_offset", (&self.list.offsets).into()),
+        ]
+    }
+
     /// Sorts the particles into cells and rebuilds the neighbour lists.
     pub fn rebuild(&mut self, gpu: &Gpu, timer: Option<&Timer>) {
         let mut rec = Recorder::new(gpu, timer);

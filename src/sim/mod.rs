@@ -402,24 +402,14 @@ impl Simulation {
     }
 }
 
-/// Named resources for kernels outside the heat solver.
+/// Named resources for kernels outside the solvers (probes, pictures, weld answers).
 fn pool<'a>(
     st: &'a ParticleState,
     nb: &'a Neighbours,
     heat: &'a HeatSolver,
 ) -> Vec<(&'static str, Res<'a>)> {
-    vec![
-        ("params", (&nb.params_buf).into()),
-        ("cell_start", (&nb.sort.cell_start).into()),
-        ("pos", (&st.pos).into()),
-        ("vel", (&st.vel).into()),
-        ("info", (&st.info).into()),
-        ("thermal", (&st.thermal).into()),
-        ("enthalpy", (&st.enthalpy).into()),
-        ("enthalpy0", (&st.enthalpy0).into()),
-        ("peak", (&st.peak).into()),
-        ("partials", (&heat.partials).into()),
-        ("materials", (&heat.materials).into()),
-        ("material_rows", (&heat.material_rows).into()),
-    ]
+    let mut pool = st.resources();
+    pool.extend(nb.resources());
+    pool.extend(heat.shared_resources());
+    pool
 }

@@ -36,6 +36,26 @@ pub struct ParticleState {
 }
 
 impl ParticleState {
+    /// Every particle array by the name the WGSL stages give it: what their bindings are
+    /// looked up in (with the neighbours' and the solvers' own).
+    pub fn resources(&self) -> Vec<(&'static str, crate::gpu::Res<'_>)> {
+        vec![
+            ("pos", (&self.pos).into()),
+            ("vel", (&self.vel).into()),
+            ("enthalpy", (&self.enthalpy).into()),
+            ("enthalpy0", (&self.enthalpy0).into()),
+            ("info", (&self.info).into()),
+            ("thermal", (&self.thermal).into()),
+            ("peak", (&self.peak).into()),
+            ("exchange", (&self.exchange).into()),
+            ("id", (&self.id).into()),
+            ("rho_ref", (&self.rho_ref).into()),
+            ("dh_prev", (&self.dh_prev).into()),
+            ("corr", (&self.corr).into()),
+            ("corr_cross", (&self.corr_cross).into()),
+        ]
+    }
+
     pub fn upload(gpu: &Gpu, case: &Case, set: &ParticleSet) -> ParticleState {
         let n = set.len() as u32;
         let material =
