@@ -31,6 +31,13 @@ impl Checker {
             self.fail(key, format!("must be >= 0, got {v}"));
         }
     }
+    /// A value in (0, 1); `note` follows "must be < 1" in the message.
+    pub(super) fn fraction(&mut self, key: &str, v: f64, note: &str) {
+        if self.positive(key, v) && v >= 1.0 {
+            self.fail(key, format!("must be < 1{note}, got {v}"));
+        }
+    }
+
     pub(super) fn within(&mut self, key: &str, v: f64, lo: f64, hi: f64) {
         if !(lo..=hi).contains(&v) {
             self.fail(key, format!("must be in [{lo}, {hi}], got {v}"));
@@ -99,12 +106,7 @@ fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
             ),
         );
     }
-    if c.positive("numerics.tolerance", n.tolerance) && n.tolerance >= 1.0 {
-        c.fail(
-            "numerics.tolerance",
-            format!("must be < 1, got {}", n.tolerance),
-        );
-    }
+    c.fraction("numerics.tolerance", n.tolerance, "");
     if n.max_iterations == 0 {
         c.fail("numerics.max_iterations", "must be >= 1, got 0");
     }
@@ -113,12 +115,7 @@ fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
     }
     c.positive("numerics.diffusion_number", n.diffusion_number);
     c.positive("numerics.beam_step_fraction", n.beam_step_fraction);
-    if c.positive("numerics.time_error", n.time_error) && n.time_error >= 1.0 {
-        c.fail(
-            "numerics.time_error",
-            format!("must be < 1 (a relative error), got {}", n.time_error),
-        );
-    }
+    c.fraction("numerics.time_error", n.time_error, " (a relative error)");
     if n.nonlinear_passes == 0 {
         c.fail("numerics.nonlinear_passes", "must be >= 1, got 0");
     }

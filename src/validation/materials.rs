@@ -59,3 +59,20 @@ molar_mass = 0.05
 "#
     )
 }
+
+/// A `[[body]]` of the water above, at 300 K, from `min` to `max` (m); `rigid`: a wall of the
+/// tank (the fluid's own material, so that wall particles carry the fluid's mass).
+pub fn water_body(name: &str, min: [f64; 3], max: [f64; 3], rigid: bool) -> String {
+    let rigid = if rigid { "rigid = true\n" } else { "" };
+    format!(
+        "[[body]]\nname = {name:?}\nmin = {min:?}\nmax = {max:?}\nmaterial = \"water\"\n\
+         initial_temperature = 300.0\n{rigid}\n"
+    )
+}
+
+/// The `[physics]` and `[numerics]` of a flow-only water case at spacing `dx` (m) to `end` (s).
+pub fn flow_only(dx: f64, end: f64) -> String {
+    format!(
+        "[physics]\nconduction = false\nflow = true\n\n[numerics]\ndx = {dx}\nend_time = {end}\n"
+    )
+}

@@ -14,8 +14,16 @@ pub fn case_text(
     end: f64,
     flow: &str,
 ) -> String {
-    let wall = 3.0 * dx;
-    let slab = 3.0 * dx;
+    use super::materials::{flow_only, water_body, WATER};
+    let (mw, lw, slab) = (-3.0 * dx, length + 3.0 * dx, 3.0 * dx);
+    let bodies = [
+        water_body("water", [0.0, 0.0, 0.0], [column.0, slab, column.1], false),
+        water_body("floor", [mw, 0.0, mw], [lw, slab, 0.0], true),
+        water_body("left wall", [mw, 0.0, 0.0], [0.0, slab, height], true),
+        water_body("right wall", [length, 0.0, 0.0], [lw, slab, height], true),
+    ]
+    .concat();
+    let numerics = flow_only(dx, end);
     format!(
         r#"
 title = "{title}"
@@ -24,52 +32,32 @@ min = [{mw}, 0.0, {mw}]
 max = [{lw}, {slab}, {height}]
 periodic = ["y"]
 
-{water}
+{WATER}
 
-[[body]]
-name = "water"
-min = [0.0, 0.0, 0.0]
-max = [{cw}, {slab}, {ch}]
-material = "water"
-initial_temperature = 300.0
-
-[[body]]
-name = "floor"
-min = [{mw}, 0.0, {mw}]
-max = [{lw}, {slab}, 0.0]
-material = "water"
-initial_temperature = 300.0
-rigid = true
-
-[[body]]
-name = "left wall"
-min = [{mw}, 0.0, 0.0]
-max = [0.0, {slab}, {height}]
-material = "water"
-initial_temperature = 300.0
-rigid = true
-
-[[body]]
-name = "right wall"
-min = [{length}, 0.0, 0.0]
-max = [{lw}, {slab}, {height}]
-material = "water"
-initial_temperature = 300.0
-rigid = true
-
-[physics]
-conduction = false
-flow = true
-
-[numerics]
-dx = {dx}
-end_time = {end}
-{flow}
-"#,
-        mw = -wall,
-        lw = length + wall,
-        cw = column.0,
-        ch = column.1,
-        water = super::materials::WATER,
+{bodies}
+{numerics}{flow}
+"#
     )
+}
+
+#[cfg(test)]
+mod tests {
+    /// The tank and the 3D dam break are valid cases with the bodies they name.
+    #[test]
+    fn the_case_texts_resolve() {
+        let tank = super::case_text("t", 0.01, 0.4, 0.3, (0.2, 0.1), 0.1, "");
+        let c = crate::case::from_str(&tank, "tank").unwrap();
+        let tank_particles = c.particles();
+        let names: Vec<_> = c.bodies.iter().map(|b| b.name.as_str()).collect();
+        assert_eq!(names, ["water", "floor", "left wall", "right wall"]);
+        assert!(c.bodies[1..].iter().all(|b| b.rigid) && !c.bodies[0].rigid);
+        let dam = super::super::dambreak3d::case_text(0.02, 0.1);
+        let c = crate::case::from_str(&dam, "dam").unwrap();
+        assert_eq!(c.bodies.len(), 7);
+        assert_eq!(c.bodies[6].name, "obstacle");
+        println!(
+            "tank {tank_particles} particles, dam break {}",
+            c.particles()
+        );
+    }
 }
