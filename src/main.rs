@@ -154,6 +154,12 @@ enum Command {
 }
 
 fn main() -> ExitCode {
+    // Output into a closed pipe (`ebweld check CASE | head`) ends the program quietly, as
+    // other command-line tools do, instead of panicking in println!.
+    #[cfg(unix)]
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let cli = Cli::parse();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,

@@ -35,7 +35,7 @@ fn stderr(o: &Output) -> String {
 /// 10 ms.
 fn block_case(dir: &Path) -> PathBuf {
     let text = std::fs::read_to_string(root().join("tests/cases/valid_block.toml")).unwrap()
-        + "\n[output]\nvtk = true\ninterval = 0.01\n";
+        + "\nvtk = true\ninterval = 0.01\n"; // into its last table, [output]
     let p = dir.join("block.toml");
     std::fs::write(&p, text).unwrap();
     p

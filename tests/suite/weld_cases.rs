@@ -245,7 +245,9 @@ fn gap_closes_behind_the_beam_and_stays_open_ahead() {
 #[test]
 fn a_flow_case_reports_its_sound_speed_and_step() {
     let out = out_dir("flow_dambreak");
-    let text = ebweld::validation::dambreak::case_text(0.1, 8, 0.02, "");
+    // Small pictures: the report is what this test reads.
+    let text =
+        ebweld::validation::dambreak::case_text(0.1, 8, 0.02, "[output]\nimage_width = 160\n");
     let path = out.with_extension("toml");
     std::fs::create_dir_all(out.parent().unwrap()).unwrap();
     std::fs::write(&path, text).unwrap();
