@@ -19,7 +19,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     var v = REDUCE_ZERO;
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let i = span_index(g, e, lid.x);
-        if (i < params.counts.x) {
+        if (i < params.particles) {
             var c = REDUCE_ZERO;
             let inf = info[i];
             if (!has(inf, REMOVED)) {

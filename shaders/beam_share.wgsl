@@ -24,13 +24,13 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     var v = vec4<f32>(0.0);
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let i = span_index(g, e, lid.x);
-        if (i < params.counts.x) {
+        if (i < params.particles) {
             var c = vec4<f32>(0.0);
             let inf = info[i];
             var share = 0.0;
             if (!has(inf, FIXED)) {
                 let p = pos[i];
-                let cell = bodies[body_of(inf)].spacing.xyz;
+                let cell = bodies[body_of(inf)].spacing;
                 share = p.w * cone_share(p.xyz, cell, xc) / (cell.x * cell.y * cell.z);
                 if (has(inf, REMOVED)) {
                     c.y = share;

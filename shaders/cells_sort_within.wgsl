@@ -9,7 +9,7 @@
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let c = thread_index(gid, nwg);
-    if (c >= params.counts.y) {
+    if (c >= params.cells) {
         return;
     }
     let a = cell_start[c];

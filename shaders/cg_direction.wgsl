@@ -12,7 +12,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let i = thread_index(gid, nwg);
-    if (i < params.counts.x) {
+    if (i < params.particles) {
         p[i] = z[i] + solver.beta * p[i];
     }
 }

@@ -17,7 +17,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     var v = vec4<f32>(0.0);
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let i = span_index(g, e, lid.x);
-        if (i < params.counts.x) {
+        if (i < params.particles) {
             let s = system[i];
             let zi = s.y / s.x;
             x[i] = 0.0;

@@ -17,7 +17,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
     if (MODE != REDUCE_START && solver.done != 0u) {
         return;
     }
-    let s = fold(lid.x, partial_count(params.counts.x));
+    let s = fold(lid.x, partial_count(params.particles));
     if (lid.x != 0u) {
         return;
     }

@@ -26,7 +26,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
         return;
     }
     let g = group_index(wid, nwg);
-    let h = params.sph.x;
+    let h = params.h;
     var v = REDUCE_ZERO;
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let t = span_index(g, e, lid.x);

@@ -60,7 +60,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let pi = pos[i];
     let vi = vel[i];
     let pci = pc[i];
-    let h = params.sph.x;
+    let h = params.h;
     let support = 2.0 * h;
     // The seed's mu_ij: h u.r / (r^2 + eps^2 h^2).
     let eps2 = flow.eps * flow.eps * h * h;

@@ -41,7 +41,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     }
     let i = mobile_idx[chunk.first + t];
     let pi = pos[i].xyz;
-    let support = 2.0 * params.sph.x;
+    let support = 2.0 * params.h;
     var n = vec3<f32>(0.0);
     let self_vol = pos[i].w / vel[i].w;
     var sum = self_vol * kernel_w(0.0);
@@ -62,7 +62,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
             sum = sum + vol * kernel_w(len);
         }
     }
-    normal[i] = vec4<f32>(FREE_SURFACE_FACTOR * n, params.sph.x * depth_of(sum));
+    normal[i] = vec4<f32>(FREE_SURFACE_FACTOR * n, params.h * depth_of(sum));
 }
 
 // Kernel mass between a flat face and depth s h inside it: G(s), G(2) = 1/2.

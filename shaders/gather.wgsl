@@ -13,7 +13,7 @@ override WIDTH: u32 = 1u;
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let w = thread_index(gid, nwg);
     let i = w / WIDTH;
-    if (i >= params.counts.x) {
+    if (i >= params.particles) {
         return;
     }
     dst[w] = src[perm[i] * WIDTH + w % WIDTH];

@@ -29,7 +29,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     var v = REDUCE_ZERO;
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let i = span_index(g, e, lid.x);
-        if (i < params.counts.x) {
+        if (i < params.particles) {
             var c = REDUCE_ZERO;
             var inf = info[i];
             if (!has(inf, REMOVED)) {
@@ -39,7 +39,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
                 enthalpy[i] = vec2<f32>(h, h);
                 var t: f32;
                 if (has(inf, FIXED)) {
-                    t = bodies[body_of(inf)].min.w;
+                    t = bodies[body_of(inf)].fixed_temperature;
                     thermal[i] = vec4<f32>(t, 1.0, conductivity_at(m, t), 0.0);
                 } else {
                     t = temperature_of(m, h);

@@ -77,11 +77,11 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         let infj = info[j];
         if (has(infj, FIXED) && !fixed_i) {
             let box = bodies[body_of(infj)];
-            g = g / outside_fraction(pi.xyz, qj, box.min.xyz + shift, box.max.xyz + shift);
+            g = g / outside_fraction(pi.xyz, qj, box.min + shift, box.max + shift);
         } else if (fixed_i && !has(infj, FIXED)) {
             // i is the fixed one: its box is where i is, and the segment runs from j's image.
             let box = bodies[body_of(info[i])];
-            g = g / outside_fraction(qj, pi.xyz, box.min.xyz, box.max.xyz);
+            g = g / outside_fraction(qj, pi.xyz, box.min, box.max);
         }
         geo[k] = g;
     }

@@ -20,7 +20,7 @@ override MODE: u32 = 0u;
 
 @compute @workgroup_size(RWG)
 fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
-    let s = fold(lid.x, partial_count(params.counts.x));
+    let s = fold(lid.x, partial_count(params.particles));
     if (lid.x != 0u) {
         return;
     }

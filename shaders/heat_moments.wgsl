@@ -44,7 +44,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         return;
     }
     let pi = pos[i].xyz;
-    let inv_h = params.sph.w;
+    let inv_h = params.inv_h;
     // m[6 p + q] = sum_j w_j rr_p(d) rr_q(d) s_q / |d|^2, d = r / h (dimensionless), s_q = 1 on
     // the diagonal components and 2 off it (e.A.e counts Axy twice).
     var m: array<f32, 36>;

@@ -14,14 +14,14 @@
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = thread_index(gid, nwg);
-    if (i >= params.counts.x) {
+    if (i >= params.particles) {
         return;
     }
     let inf = info[i];
     let m = materials[material_of(inf)];
     let h = enthalpy[i].x;
     if (has(inf, FIXED)) {
-        let tb = bodies[body_of(inf)].min.w;
+        let tb = bodies[body_of(inf)].fixed_temperature;
         thermal[i] = vec4<f32>(tb, 1.0, conductivity_at(m, tb), 0.0);
         return;
     }

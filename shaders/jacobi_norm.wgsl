@@ -19,7 +19,7 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     var v = vec4<f32>(0.0);
     for (var e = 0u; e < RSPAN; e = e + 1u) {
         let i = span_index(g, e, lid.x);
-        if (i < params.counts.x) {
+        if (i < params.particles) {
             x[i] = x_next[i];
             let ri = r[i];
             v.y = v.y + ri * ri;

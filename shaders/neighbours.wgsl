@@ -22,7 +22,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let i = chunk.first + t;
     let pi = pos[i].xyz;
     let c = cell_coord(pi);
-    let r2max = params.sph.y;
+    let r2max = params.radius2;
     var k = 0u;
     if (FILL) {
         k = nbr_offset[i] - chunk.base;

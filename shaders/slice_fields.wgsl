@@ -15,7 +15,7 @@
 @compute @workgroup_size(WG)
 fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
     let i = thread_index(gid, nwg);
-    if (i >= params.counts.x) {
+    if (i >= params.particles) {
         return;
     }
     let inf = info[i];

@@ -28,7 +28,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let z_top = clamp(top.z, 0.0, params.length.z);
     let cell_h = 1.0 / params.inv_cell.z;
     let dz = cell_h / f32(SAMPLES);
-    let support = 2.0 / params.sph.w;
+    let support = 2.0 / params.inv_h;
     var c = cell_coord(vec3<f32>(top.xy, z_top));
     // the last sample above the surface: its height and occupancy
     var above_z = z_top;

@@ -9,7 +9,7 @@ const SAME_IMAGE: u32 = 13u;
 
 fn cell_coord(p: vec3<f32>) -> vec3<i32> {
     let c = vec3<i32>(floor(p * params.inv_cell.xyz));
-    return clamp(c, vec3<i32>(0), vec3<i32>(params.dims.xyz) - vec3<i32>(1));
+    return clamp(c, vec3<i32>(0), vec3<i32>(params.dims) - vec3<i32>(1));
 }
 
 fn cell_id(c: vec3<i32>) -> u32 {
@@ -72,7 +72,7 @@ fn cell_segment(c: vec3<i32>, s: u32) -> Segment {
     var out: Segment;
     out.a = 0u;
     out.b = 0u;
-    let n = vec3<i32>(params.dims.xyz);
+    let n = vec3<i32>(params.dims);
     let per = params.periodic.xyz == vec3<u32>(1u);
     var row = s;
     var sx = 0;

@@ -16,16 +16,16 @@
 @group(0) @binding(5) var<uniform> slice: SliceParams;
 @group(0) @binding(6) var<storage, read_write> pixels: array<SlicePixel>;
 
-// Pixels of the band sampled now; pixel k of the band is pixel k + size.z * size.x of the grid.
+// Pixels of the band sampled now; pixel k of the band is pixel k + first_row * width of the grid.
 fn pixel_count() -> u32 {
-    return slice.size.x * slice.size.w;
+    return slice.width * slice.rows;
 }
 
 // The point pixel k samples: origin + (i + 0.5) / W * axis_u + (j + 0.5) / H * axis_v.
 fn pixel_point(k: u32) -> vec3<f32> {
-    let w = slice.size.x;
+    let w = slice.width;
     let u = (f32(k % w) + 0.5) / f32(w);
-    let v = (f32(k / w + slice.size.z) + 0.5) / f32(slice.size.y);
+    let v = (f32(k / w + slice.first_row) + 0.5) / f32(slice.height);
     return slice.origin.xyz + u * slice.axis_u.xyz + v * slice.axis_v.xyz;
 }
 

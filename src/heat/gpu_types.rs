@@ -116,11 +116,16 @@ crate::shared_struct! {
     /// A body's box; min.w holds its fixed temperature (K), or a negative value if it has none.
     /// spacing.xyz: the body's lattice spacing (m), the size of each of its particles' cells.
     pub struct BodyBox as "BodyBox" {
-        /// xyz (m, domain-relative), w: fixed temperature (K) or -1
-        pub min: [f32; 4],
-        pub max: [f32; 4],
-        /// xyz: lattice spacing (m), the edges of each particle's cell
-        pub spacing: [f32; 4],
+        /// lowest corner (m, domain-relative)
+        pub min: [f32; 3],
+        /// the body's fixed temperature (K), or -1: none
+        pub fixed_temperature: f32,
+        /// highest corner (m, domain-relative)
+        pub max: [f32; 3],
+        pub _pad0: f32,
+        /// lattice spacing (m): the edges of each particle's cell
+        pub spacing: [f32; 3],
+        pub _pad1: f32,
     }
 }
 

@@ -39,29 +39,20 @@ pub fn heat_params(case: &Case, owns_clock: bool) -> HeatParams {
     p
 }
 
-/// Body boxes relative to the domain minimum; min.w = fixed temperature or -1.
+/// Body boxes relative to the domain minimum.
 pub fn body_boxes(case: &Case) -> Vec<BodyBox> {
     let o = case.domain_min;
     case.bodies
         .iter()
         .map(|b| {
             let rel = |v: [f64; 3]| [0, 1, 2].map(|a| (v[a] - o[a]) as f32);
-            let lo = rel(b.min);
-            let hi = rel(b.max);
             BodyBox {
-                min: [
-                    lo[0],
-                    lo[1],
-                    lo[2],
-                    b.fixed_temperature.unwrap_or(-1.0) as f32,
-                ],
-                max: [hi[0], hi[1], hi[2], 0.0],
-                spacing: [
-                    b.spacing[0] as f32,
-                    b.spacing[1] as f32,
-                    b.spacing[2] as f32,
-                    0.0,
-                ],
+                min: rel(b.min),
+                fixed_temperature: b.fixed_temperature.unwrap_or(-1.0) as f32,
+                max: rel(b.max),
+                _pad0: 0.0,
+                spacing: b.spacing.map(|s| s as f32),
+                _pad1: 0.0,
             }
         })
         .collect()

@@ -12,9 +12,13 @@ crate::shared_struct! {
         pub origin: [f32; 4],
         pub axis_u: [f32; 4],
         pub axis_v: [f32; 4],
-        /// x: width, y: height of the whole grid (pixels); z: its first row sampled now, w: the
-        /// rows sampled now (a band, when the grid is larger than one binding)
-        pub size: [u32; 4],
+        /// the whole grid's width and height (pixels)
+        pub width: u32,
+        pub height: u32,
+        /// the first row sampled now, and how many (a band, when the grid is larger than one
+        /// binding)
+        pub first_row: u32,
+        pub rows: u32,
     }
 }
 
@@ -260,7 +264,10 @@ impl Sampler {
                 origin: rel(plane.origin),
                 axis_u: f(plane.u),
                 axis_v: f(plane.v),
-                size: [w, h, first, band],
+                width: w,
+                height: h,
+                first_row: first,
+                rows: band,
             };
             buffer::write(gpu, &self.params, &[params]);
             let mut rec = Recorder::new(gpu, None);
