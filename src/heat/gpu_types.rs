@@ -113,7 +113,7 @@ crate::shared_struct! {
 }
 
 crate::shared_struct! {
-    /// A body's box; min.w holds its fixed temperature (K), or a negative value if it has none.
+    /// A body's box and its fixed temperature.
     /// spacing.xyz: the body's lattice spacing (m), the size of each of its particles' cells.
     pub struct BodyBox as "BodyBox" {
         /// lowest corner (m, domain-relative)
