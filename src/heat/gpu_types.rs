@@ -114,7 +114,6 @@ crate::shared_struct! {
 
 crate::shared_struct! {
     /// A body's box and its fixed temperature.
-    /// spacing.xyz: the body's lattice spacing (m), the size of each of its particles' cells.
     pub struct BodyBox as "BodyBox" {
         /// lowest corner (m, domain-relative)
         pub min: [f32; 3],
