@@ -32,9 +32,12 @@ fn stderr(o: &Output) -> String {
 }
 
 /// The conduction case: the valid block with VTK frames and an output (and checkpoint) every
-/// 10 ms.
+/// 10 ms, at the default picture width, so that the run lasts tens of seconds on lavapipe and
+/// a signal a few seconds after its first checkpoint lands within it.
 fn block_case(dir: &Path) -> PathBuf {
-    let text = std::fs::read_to_string(root().join("tests/cases/valid_block.toml")).unwrap()
+    let text = std::fs::read_to_string(root().join("tests/cases/valid_block.toml"))
+        .unwrap()
+        .replace("image_width = 160", "image_width = 1200")
         + "\nvtk = true\ninterval = 0.01\n"; // into its last table, [output]
     let p = dir.join("block.toml");
     std::fs::write(&p, text).unwrap();
@@ -117,6 +120,10 @@ fn killed_or_stopped_conduction_runs_resume_bitwise() {
         let code = interrupt(&case, &cut, &[], signal, delay);
         if signal == "-INT" && code != Some(0) {
             assert_eq!(code, Some(130), "SIGINT exits 130");
+        }
+        // A kill after the run's end would resume nothing.
+        if signal == "-KILL" {
+            assert_eq!(code, None, "the run ended before SIGKILL reached it");
         }
         let o = run(&[
             "run",
