@@ -6,7 +6,7 @@
 
 pub use super::pages::PairArray;
 use super::pages::{new_page, page_label, Page, MAX_PAIR_BYTES};
-use super::stages::{Stage, LIST_COUNT, LIST_FILL};
+use super::stages::{ListStage, LIST_COUNT, LIST_FILL};
 use crate::gpu::{buffer, scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder, Res};
 use crate::sizes;
 use std::rc::Rc;
@@ -199,9 +199,9 @@ impl NeighbourList {
     pub fn build(&mut self, gpu: &Gpu, timer: Option<&crate::gpu::Timer>) {
         let mut rec = Recorder::new(gpu, timer);
         crate::gpu::stages::run(&mut rec, LIST_COUNT, |rec, s| match s {
-            Stage::ListCount => rec.dispatch(&self.count, &self.count_b, self.n),
-            Stage::ListScan => self.scan.record(rec, &self.scan_kernels),
-            _ => unreachable!("{s:?} is not a stage of the list count"),
+            ListStage::ListCount => rec.dispatch(&self.count, &self.count_b, self.n),
+            ListStage::ListScan => self.scan.record(rec, &self.scan_kernels),
+            ListStage::ListFill => unreachable!("the fill is LIST_FILL, after the length is read"),
         });
         rec.submit();
         let total = buffer::read::<u32>(gpu, &self.offsets, self.n as u64, 1)[0] as u64;

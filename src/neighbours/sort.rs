@@ -1,6 +1,6 @@
 //! Counting sort of particles into cells, and the reordering of particle arrays into cell order.
 
-use super::stages::{Stage, CELL_SORT};
+use super::stages::{SortStage as Stage, CELL_SORT};
 use crate::gpu::{scan::Scan, scan::ScanKernels, Bindings, Gpu, Kernel, Recorder};
 use crate::sizes;
 use std::rc::Rc;
@@ -152,7 +152,6 @@ impl CellSort {
                     rec.copy(&self.scratch, &r.target, r.bytes);
                 }
             }
-            _ => unreachable!("{stage:?} is not a stage of the cell sort"),
         }
     }
 }
