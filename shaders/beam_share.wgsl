@@ -8,6 +8,7 @@
 #import flags
 #import reduce
 #import heat
+#import reduce_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> info: array<u32>;
@@ -15,36 +16,27 @@
 @group(0) @binding(4) var<storage, read_write> partials: array<vec4<f32>>;
 @group(0) @binding(5) var<storage, read_write> beam_share: array<f32>;
 
-@compute @workgroup_size(RWG)
-fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
-        @builtin(num_workgroups) nwg: vec3<u32>) {
-    let g = group_index(wid, nwg);
+fn reduce_skipped() -> bool {
+    return false;
+}
+
+fn per_particle(i: u32) -> vec4<f32> {
     let t0 = step_start(sim.time, sim.dt_heat);
     let xc = beam_axis_at(t0, sim.dt_heat);
-    var v = vec4<f32>(0.0);
-    for (var e = 0u; e < RSPAN; e = e + 1u) {
-        let i = span_index(g, e, lid.x);
-        if (i < params.particles) {
-            var c = vec4<f32>(0.0);
-            let inf = info[i];
-            var share = 0.0;
-            if (!has(inf, FIXED)) {
-                let p = pos[i];
-                let cell = bodies[body_of(inf)].spacing;
-                share = p.w * cone_share(p.xyz, cell, xc) / (cell.x * cell.y * cell.z);
-                if (has(inf, REMOVED)) {
-                    c.y = share;
-                    share = 0.0;
-                } else {
-                    c.x = share;
-                }
-            }
-            beam_share[i] = share;
-            v = combine(v, c);
+    var c = vec4<f32>(0.0);
+    let inf = info[i];
+    var share = 0.0;
+    if (!has(inf, FIXED)) {
+        let p = pos[i];
+        let cell = bodies[body_of(inf)].spacing;
+        share = p.w * cone_share(p.xyz, cell, xc) / (cell.x * cell.y * cell.z);
+        if (has(inf, REMOVED)) {
+            c.y = share;
+            share = 0.0;
+        } else {
+            c.x = share;
         }
     }
-    let total = workgroup_reduce(lid.x, v);
-    if (lid.x == 0u) {
-        partials[g] = total;
-    }
+    beam_share[i] = share;
+    return c;
 }

@@ -4,24 +4,18 @@
 #import cells
 #import chunk
 #import kernel
+#import chunk_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(3) var<storage, read_write> density: array<f32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
+fn per_particle(i: u32) {
     let pi = pos[i];
     var rho = pi.w * kernel_w(0.0);
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
-    for (var k = a; k < b; k = k + 1u) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let pj = pos[entry_index(e)];
         let d = pi.xyz - (pj.xyz + entry_shift(e));

@@ -14,10 +14,10 @@
 #import material
 #import flags
 #import flow
+#import mobile_entry
 
 @group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
-@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(0) @binding(3) var<storage, read_write> info: array<u32>;
 @group(0) @binding(5) var<storage, read_write> rho_ref: array<f32>;
 @group(0) @binding(7) var<storage, read> thermal: array<vec4<f32>>;
@@ -38,18 +38,9 @@ fn fail(i: u32) {
 
 override VERLET: bool = false;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if (halted()) {
-        return;
-    }
-    let t = thread_index(gid, nwg);
-    if (t >= flow.mobile) {
-        return;
-    }
-    let i = mobile_idx[t];
-    // Left the domain earlier in this batch: the lists drop it after the batch.
-    if (has(info[i], REMOVED)) {
+fn per_particle(i: u32) {
+    // Stopped, or left the domain earlier in this batch (the lists drop it after the batch).
+    if (halted() || has(info[i], REMOVED)) {
         return;
     }
     let dt = sim.dt_flow;

@@ -5,9 +5,7 @@
 #import chunk
 #import kernel
 #import flow
-
-// Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
-override AFTER_CLOCK: bool = false;
+#import chunk_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
@@ -16,21 +14,15 @@ override AFTER_CLOCK: bool = false;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if ((AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked())) {
+fn per_particle(slot: u32) {
+    if (rate_stage_skipped()) {
         return;
     }
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = mobile_idx[chunk.first + t];
+    let i = mobile_idx[slot];
     let pi = pos[i];
     var rho = pi.w * kernel_w(0.0);
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
-    for (var k = a; k < b; k = k + 1u) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
         if (!has(info[j], REMOVED)) {

@@ -29,9 +29,8 @@
 #import kernel
 #import flags
 #import flow
+#import chunk_entry
 
-// Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
-override AFTER_CLOCK: bool = false;
 override VISCOUS: bool = false;
 override CAPILLARY: bool = false;
 
@@ -47,16 +46,11 @@ override CAPILLARY: bool = false;
 @group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if ((AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked())) {
+fn per_particle(slot: u32) {
+    if (rate_stage_skipped()) {
         return;
     }
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = mobile_idx[chunk.first + t];
+    let i = mobile_idx[slot];
     let pi = pos[i];
     let vi = vel[i];
     let pci = pc[i];
@@ -81,9 +75,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     }
     var a = vec3<f32>(0.0);
     var drho = 0.0;
-    let first = nbr_offset[i] - chunk.base;
-    let last = nbr_offset[i + 1u] - chunk.base;
-    for (var k = first; k < last; k = k + 1u) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
         let infj = info[j];

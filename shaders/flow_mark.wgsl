@@ -5,18 +5,14 @@
 #import params
 #import flags
 #import flow
+#import particle_entry
 
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read_write> pc: array<vec2<f32>>;
 @group(0) @binding(14) var<storage, read_write> mark_mobile: array<u32>;
 @group(0) @binding(15) var<storage, read_write> mark_wall: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = thread_index(gid, nwg);
-    if (i >= params.particles) {
-        return;
-    }
+fn per_particle(i: u32) {
     let inf = info[i];
     let present = !has(inf, REMOVED);
     let mobile = present && has(inf, MOBILE);

@@ -4,24 +4,18 @@
 #import cells
 #import chunk
 #import flags
+#import chunk_entry
 
 @group(0) @binding(3) var<storage, read_write> info: array<u32>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
+fn per_particle(i: u32) {
     let inf = info[i];
     var near = false;
     if (!has(inf, MOBILE)) {
-        let a = nbr_offset[i] - chunk.base;
-        let b = nbr_offset[i + 1u] - chunk.base;
-        for (var k = a; k < b; k = k + 1u) {
+        let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+        for (var k = span.x; k < span.y; k = k + 1u) {
             let infj = info[entry_index(nbr_list[k])];
             if (has(infj, MOBILE) && !has(infj, REMOVED)) {
                 near = true;

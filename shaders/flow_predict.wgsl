@@ -5,10 +5,10 @@
 #import params
 #import heat
 #import flow
+#import mobile_entry
 
 @group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
-@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
 @group(0) @binding(8) var<storage, read> sim: SimState;
@@ -18,18 +18,9 @@
 
 override VERLET: bool = false;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if (halted()) {
-        return;
-    }
-    let t = thread_index(gid, nwg);
-    if (t >= flow.mobile) {
-        return;
-    }
-    let i = mobile_idx[t];
-    // Left the domain (flow_correct.wgsl): it stays where it crossed the boundary.
-    if (has(info[i], REMOVED)) {
+fn per_particle(i: u32) {
+    // Stopped, or left the domain (flow_correct.wgsl): it stays where it crossed the boundary.
+    if (halted() || has(info[i], REMOVED)) {
         return;
     }
     let dt = sim.dt_flow;

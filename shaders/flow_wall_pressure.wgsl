@@ -12,9 +12,8 @@
 #import kernel
 #import flags
 #import flow
+#import chunk_entry
 
-// Two pipelines: before the clock in a step (a pending rebuild stops it) and after.
-override AFTER_CLOCK: bool = false;
 override VISCOUS: bool = false;
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
@@ -26,23 +25,17 @@ override VISCOUS: bool = false;
 @group(0) @binding(17) var<storage, read> wall_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    if ((AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked())) {
+fn per_particle(slot: u32) {
+    if (rate_stage_skipped()) {
         return;
     }
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = wall_idx[chunk.first + t];
+    let i = wall_idx[slot];
     let pi = pos[i].xyz;
     var sw = 0.0;
     var sp = 0.0;
     var su = vec3<f32>(0.0);
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
-    for (var k = a; k < b; k = k + 1u) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
         let infj = info[j];

@@ -13,6 +13,7 @@
 #import flags
 #import material
 #import heat
+#import chunk_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
@@ -27,18 +28,11 @@
 @group(1) @binding(2) var<storage, read_write> coef: array<f32>;
 @group(1) @binding(3) var<storage, read> geo: array<f32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
+fn per_particle(i: u32) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     let inf = info[i];
     if (has(inf, FIXED) || has(inf, REMOVED)) {
-        for (var k = a; k < b; k = k + 1u) {
+        for (var k = span.x; k < span.y; k = k + 1u) {
             coef[k] = 0.0;
         }
         system[i] = vec4<f32>(1.0, 0.0, 0.0, 0.0);
@@ -53,7 +47,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     var flux = 0.0;
     var g_fixed = 0.0;
     var gt_fixed = 0.0;
-    for (var k = a; k < b; k = k + 1u) {
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let j = entry_index(nbr_list[k]);
         let infj = info[j];
         if (has(infj, REMOVED)) {

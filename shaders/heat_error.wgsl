@@ -12,6 +12,7 @@
 #import material
 #import reduce
 #import heat
+#import reduce_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> enthalpy: array<vec2<f32>>;
@@ -21,10 +22,11 @@
 @group(0) @binding(6) var<storage, read_write> partials: array<vec4<f32>>;
 @group(0) @binding(7) var<storage, read> beam_share: array<f32>;
 
-@compute @workgroup_size(RWG)
-fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
-        @builtin(num_workgroups) nwg: vec3<u32>) {
-    let g = group_index(wid, nwg);
+fn reduce_skipped() -> bool {
+    return false;
+}
+
+fn per_particle(i: u32) -> vec4<f32> {
     var w = 0.0;
     if (sim.dt_heat_prev > 0.0) {
         w = sim.dt_heat / sim.dt_heat_prev;
@@ -34,29 +36,19 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid
     if (sim.beam_mass > 0.0) {
         deposit = sim.dt_heat * sim.beam_power / sim.beam_mass;
     }
-    var v = vec4<f32>(0.0);
-    for (var e = 0u; e < RSPAN; e = e + 1u) {
-        let i = span_index(g, e, lid.x);
-        if (i < params.particles) {
-            var c = vec4<f32>(0.0);
-            let inf = info[i];
-            if (!has(inf, FIXED) && !has(inf, REMOVED)) {
-                let h = enthalpy[i];
-                let m = pos[i].w;
-                let dh = h.x - h.y;
-                let conducted = dh - deposit * beam_share[i] / m;
-                if (h.x < h_boil_end(materials[material_of(inf)])) {
-                    let err = 0.5 * (conducted - w * dh_prev[i]);
-                    c.x = m * err * err;
-                    c.y = m * dh * dh;
-                }
-                dh_prev[i] = conducted;
-            }
-            v = combine(v, c);
+    var c = vec4<f32>(0.0);
+    let inf = info[i];
+    if (!has(inf, FIXED) && !has(inf, REMOVED)) {
+        let h = enthalpy[i];
+        let m = pos[i].w;
+        let dh = h.x - h.y;
+        let conducted = dh - deposit * beam_share[i] / m;
+        if (h.x < h_boil_end(materials[material_of(inf)])) {
+            let err = 0.5 * (conducted - w * dh_prev[i]);
+            c.x = m * err * err;
+            c.y = m * dh * dh;
         }
+        dh_prev[i] = conducted;
     }
-    let total = workgroup_reduce(lid.x, v);
-    if (lid.x == 0u) {
-        partials[g] = total;
-    }
+    return c;
 }

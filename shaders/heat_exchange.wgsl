@@ -8,6 +8,7 @@
 #import material
 #import heat
 #import kahan
+#import chunk_entry
 
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(4) var<storage, read> thermal: array<vec4<f32>>;
@@ -18,13 +19,7 @@
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 @group(1) @binding(3) var<storage, read> geo: array<f32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
+fn per_particle(i: u32) {
     let inf = info[i];
     if (!has(inf, FIXED) || has(inf, REMOVED)) {
         return;
@@ -32,9 +27,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let ti = thermal[i];
     let mi = materials[material_of(inf)];
     var e = 0.0;
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
-    for (var k = a; k < b; k = k + 1u) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let j = entry_index(nbr_list[k]);
         let infj = info[j];
         if (has(infj, FIXED) || has(infj, REMOVED)) {

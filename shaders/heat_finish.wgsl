@@ -12,6 +12,7 @@
 #import reduce
 #import heat
 #import flow
+#import reduce_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> enthalpy: array<vec2<f32>>;
@@ -22,63 +23,54 @@
 @group(0) @binding(7) var<storage, read_write> partials: array<vec4<f32>>;
 @group(0) @binding(8) var<storage, read_write> vel: array<vec4<f32>>;
 
-@compute @workgroup_size(RWG)
-fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
-        @builtin(num_workgroups) nwg: vec3<u32>) {
-    let g = group_index(wid, nwg);
-    var v = REDUCE_ZERO;
-    for (var e = 0u; e < RSPAN; e = e + 1u) {
-        let i = span_index(g, e, lid.x);
-        if (i < params.particles) {
-            var c = REDUCE_ZERO;
-            var inf = info[i];
-            if (!has(inf, REMOVED)) {
-                let m = materials[material_of(inf)];
-                let h = enthalpy[i].x;
-                // The next step starts from here.
-                enthalpy[i] = vec2<f32>(h, h);
-                var t: f32;
-                if (has(inf, FIXED)) {
-                    t = bodies[body_of(inf)].fixed_temperature;
-                    thermal[i] = vec4<f32>(t, 1.0, conductivity_at(m, t), 0.0);
-                } else {
-                    t = temperature_of(m, h);
-                    let f = liquid_fraction(m, h);
-                    thermal[i] = vec4<f32>(t, capacity_of(m, h), conductivity_of(m, h), f);
-                    if (f >= 0.5 && !has(inf, RIGID)) {
-                        inf = inf | FUSED;
-                    }
-                    if (heat.vapour_gas == 0u && h >= h_boil_end(m) && !has(inf, RIGID)) {
-                        inf = inf | REMOVED;
-                        let mass = pos[i].w;
-                        c.x = mass * (h - enthalpy0[i]);
-                        c.y = mass;
-                        c.z = 1.0;
-                    }
-                }
-                // Solid that melts starts to move; liquid that freezes stops where it is.
-                let mobile = !has(inf, REMOVED) && is_mobile(m, h, inf);
-                if (has(inf, MOBILE) && !mobile) {
-                    inf = inf & ~MOBILE;
-                    vel[i] = vec4<f32>(0.0, 0.0, 0.0, vel[i].w);
-                } else if (mobile) {
-                    inf = inf | MOBILE;
-                }
-                info[i] = inf;
-                // Evaporated particles leave; the peak is that of what remains.
-                if (!has(inf, REMOVED)) {
-                    peak[i] = max(peak[i], h);
-                    c.w = t;
-                }
-                if (!finite(h) || !finite(t)) {
-                    c.w = NOT_FINITE_MARK;
-                }
+fn reduce_skipped() -> bool {
+    return false;
+}
+
+fn per_particle(i: u32) -> vec4<f32> {
+    var c = REDUCE_ZERO;
+    var inf = info[i];
+    if (!has(inf, REMOVED)) {
+        let m = materials[material_of(inf)];
+        let h = enthalpy[i].x;
+        // The next step starts from here.
+        enthalpy[i] = vec2<f32>(h, h);
+        var t: f32;
+        if (has(inf, FIXED)) {
+            t = bodies[body_of(inf)].fixed_temperature;
+            thermal[i] = vec4<f32>(t, 1.0, conductivity_at(m, t), 0.0);
+        } else {
+            t = temperature_of(m, h);
+            let f = liquid_fraction(m, h);
+            thermal[i] = vec4<f32>(t, capacity_of(m, h), conductivity_of(m, h), f);
+            if (f >= 0.5 && !has(inf, RIGID)) {
+                inf = inf | FUSED;
             }
-            v = combine(v, c);
+            if (heat.vapour_gas == 0u && h >= h_boil_end(m) && !has(inf, RIGID)) {
+                inf = inf | REMOVED;
+                let mass = pos[i].w;
+                c.x = mass * (h - enthalpy0[i]);
+                c.y = mass;
+                c.z = 1.0;
+            }
+        }
+        // Solid that melts starts to move; liquid that freezes stops where it is.
+        let mobile = !has(inf, REMOVED) && is_mobile(m, h, inf);
+        if (has(inf, MOBILE) && !mobile) {
+            inf = inf & ~MOBILE;
+            vel[i] = vec4<f32>(0.0, 0.0, 0.0, vel[i].w);
+        } else if (mobile) {
+            inf = inf | MOBILE;
+        }
+        info[i] = inf;
+        // Evaporated particles leave; the peak is that of what remains.
+        if (!has(inf, REMOVED)) {
+            peak[i] = max(peak[i], h);
+            c.w = t;
+        }
+        if (!finite(h) || !finite(t)) {
+            c.w = NOT_FINITE_MARK;
         }
     }
-    let total = workgroup_reduce(lid.x, v);
-    if (lid.x == 0u) {
-        partials[g] = total;
-    }
+    return c;
 }

@@ -13,6 +13,7 @@
 #import flags
 #import heat
 #import correction
+#import chunk_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
@@ -39,15 +40,8 @@ fn outside_fraction(p: vec3<f32>, q: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>) ->
     return clamp(t_in, 0.05, 1.0);
 }
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
+fn per_particle(i: u32) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     let pi = pos[i];
     // V_i (-W'/r), grouped so that no partial product underflows f32 at micrometre spacings.
     let vi = pi.w / vel[i].w;
@@ -55,7 +49,7 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     let ai1 = corr_cross[i];
     let fixed_i = has(info[i], FIXED);
     let changed_i = FULL || moved_near(info[i]);
-    for (var k = a; k < b; k = k + 1u) {
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
         if (!changed_i && !moved_near(info[j])) {

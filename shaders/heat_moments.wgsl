@@ -13,6 +13,7 @@
 #import chunk
 #import kernel
 #import flags
+#import chunk_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
@@ -28,13 +29,7 @@ fn components(d: vec3<f32>) -> array<f32, 6> {
     return array<f32, 6>(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z);
 }
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
+fn per_particle(i: u32) {
     if (!FULL && !moved_near(info[i])) {
         return;
     }
@@ -48,9 +43,8 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
     // m[6 p + q] = sum_j w_j rr_p(d) rr_q(d) s_q / |d|^2, d = r / h (dimensionless), s_q = 1 on
     // the diagonal components and 2 off it (e.A.e counts Axy twice).
     var m: array<f32, 36>;
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
-    for (var k = a; k < b; k = k + 1u) {
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
         if (has(info[j], REMOVED)) {

@@ -11,6 +11,7 @@
 #import chunk
 #import flags
 #import heat
+#import chunk_entry
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
@@ -23,26 +24,19 @@
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 @group(1) @binding(2) var<storage, read> coef: array<f32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
+fn per_particle(i: u32) {
     let inf = info[i];
     if (has(inf, FIXED) || has(inf, REMOVED)) {
         return;
     }
-    let a = nbr_offset[i] - chunk.base;
-    let b = nbr_offset[i + 1u] - chunk.base;
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     let ti = thermal[i];
     let s = system[i];
     // Differences T_j - T_i summed, not sum G T_j - T_i sum G: in f32 that difference of two
     // sums of ~1000 K terms loses the flux (it broke the energy balance by 5e-3 over a melt).
     var g_sum = s.z;
     var flux = s.w - s.z * ti.x;
-    for (var k = a; k < b; k = k + 1u) {
+    for (var k = span.x; k < span.y; k = k + 1u) {
         let g = coef[k];
         // 0 for a removed neighbour, whose temperature is not read (it may be anything)
         if (g != 0.0) {

@@ -6,17 +6,13 @@
 #import flags
 #import material
 #import heat
+#import particle_entry
 
 @group(0) @binding(1) var<storage, read> enthalpy: array<vec2<f32>>;
 @group(0) @binding(2) var<storage, read> info: array<u32>;
 @group(0) @binding(3) var<storage, read_write> thermal: array<vec4<f32>>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = thread_index(gid, nwg);
-    if (i >= params.particles) {
-        return;
-    }
+fn per_particle(i: u32) {
     let inf = info[i];
     let m = materials[material_of(inf)];
     let h = enthalpy[i].x;

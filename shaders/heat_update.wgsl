@@ -7,6 +7,7 @@
 #import flags
 #import material
 #import reduce
+#import reduce_entry
 
 @group(0) @binding(1) var<storage, read_write> enthalpy: array<vec2<f32>>;
 @group(0) @binding(2) var<storage, read> info: array<u32>;
@@ -15,32 +16,23 @@
 @group(0) @binding(5) var<storage, read> x: array<f32>;
 @group(0) @binding(6) var<storage, read_write> partials: array<vec4<f32>>;
 
-@compute @workgroup_size(RWG)
-fn main(@builtin(local_invocation_id) lid: vec3<u32>, @builtin(workgroup_id) wid: vec3<u32>,
-        @builtin(num_workgroups) nwg: vec3<u32>) {
-    let g = group_index(wid, nwg);
-    var v = vec4<f32>(0.0);
-    for (var e = 0u; e < RSPAN; e = e + 1u) {
-        let i = span_index(g, e, lid.x);
-        if (i < params.particles) {
-            var c = vec4<f32>(0.0);
-            let inf = info[i];
-            if (!has(inf, FIXED) && !has(inf, REMOVED)) {
-                let th = thermal[i];
-                let xi = x[i];
-                let ts = th.x + xi;
-                let h = enthalpy[i];
-                let hn = h.x + th.y * xi;
-                enthalpy[i] = vec2<f32>(hn, h.y);
-                let s = system[i];
-                c.x = s.w - s.z * ts;
-                c.w = abs(temperature_of(materials[material_of(inf)], hn) - ts);
-            }
-            v = combine(v, c);
-        }
+fn reduce_skipped() -> bool {
+    return false;
+}
+
+fn per_particle(i: u32) -> vec4<f32> {
+    var c = vec4<f32>(0.0);
+    let inf = info[i];
+    if (!has(inf, FIXED) && !has(inf, REMOVED)) {
+        let th = thermal[i];
+        let xi = x[i];
+        let ts = th.x + xi;
+        let h = enthalpy[i];
+        let hn = h.x + th.y * xi;
+        enthalpy[i] = vec2<f32>(hn, h.y);
+        let s = system[i];
+        c.x = s.w - s.z * ts;
+        c.w = abs(temperature_of(materials[material_of(inf)], hn) - ts);
     }
-    let total = workgroup_reduce(lid.x, v);
-    if (lid.x == 0u) {
-        partials[g] = total;
-    }
+    return c;
 }

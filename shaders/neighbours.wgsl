@@ -6,6 +6,7 @@
 #import index
 #import cells
 #import chunk
+#import chunk_entry
 
 override FILL: bool = false;
 
@@ -13,13 +14,7 @@ override FILL: bool = false;
 @group(0) @binding(3) var<storage, read_write> nbr_offset: array<u32>;
 @group(1) @binding(1) var<storage, read_write> nbr_list: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let t = thread_index(gid, nwg);
-    if (t >= chunk.count) {
-        return;
-    }
-    let i = chunk.first + t;
+fn per_particle(i: u32) {
     let pi = pos[i].xyz;
     let c = cell_coord(pi);
     let r2max = params.radius2;

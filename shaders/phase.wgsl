@@ -2,16 +2,12 @@
 #import index
 #import params
 #import flow
+#import particle_entry
 
 @group(0) @binding(1) var<storage, read> enthalpy: array<vec2<f32>>;
 @group(0) @binding(2) var<storage, read_write> info: array<u32>;
 
-@compute @workgroup_size(WG)
-fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) nwg: vec3<u32>) {
-    let i = thread_index(gid, nwg);
-    if (i >= params.particles) {
-        return;
-    }
+fn per_particle(i: u32) {
     let inf = info[i];
     if (is_mobile(materials[material_of(inf)], enthalpy[i].x, inf)) {
         info[i] = inf | MOBILE;

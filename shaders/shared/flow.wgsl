@@ -27,7 +27,13 @@ fn step_blocked() -> bool {
         || atomicLoad(&flow_flags[FLAG_TARGET]) != 0u;
 }
 
-// Particle index of thread t of a kernel over the moving particles.
+// The rate stages (density, equation of state, normals, wall pressure, forces) have two
+// pipelines: one before the clock in a step, which a pending list rebuild stops, and one after.
+override AFTER_CLOCK: bool = false;
+
+fn rate_stage_skipped() -> bool {
+    return (AFTER_CLOCK && halted()) || (!AFTER_CLOCK && step_blocked());
+}
 
 // Reference density of the liquid (DESIGN decision 2): rho* - A (T - T_m) above melting. On the
 // melting plateau, where a particle starts to flow at half molten, it goes from the solid

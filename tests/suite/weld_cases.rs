@@ -366,10 +366,15 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// centres the cone held no centre below z = -L (1 - dx / 2R) and the depth moved 23% from dx to
 /// dx/2. Integrated over the cells (the deposit itself is exact to 2e-6: heat_beam) the depths
 /// are 2.168 and 2.343 mm, 7.5% apart, against the 5% this test asks. With the axis on a row
-/// the same plates give 2.307 and 2.400 mm (3.9%): between rows, each cell's exact share of a
-/// cone one spacing wide sits at its particle, dx/2 off the axis, and the coarse hot spot is
-/// shallower (reading the depth with a quadratic across the rows changes it by 1.5% only). It
-/// stays a known failure until the deposit carries its first moment; run it with --ignored.
+/// the same plates give 2.307 and 2.400 mm (3.9%). What is left is resolution, not the
+/// deposit: at 900 W with boiling moved out of reach the depths are 1.727 and 1.919 mm (10%),
+/// unchanged by h/dx (1.0, 1.3, 1.6: 1.726, 1.727, 1.717 mm), by a 5x tighter time_error
+/// (1.729 mm) and by one plate instead of two (1.727 mm); the coarse particles' peak
+/// temperatures match the means of the fine particles in their cells (within 5%, e.g. 1650 K
+/// and 1575 K at 1.75 mm depth), but inside one coarse cell the fine field spans 1018 to
+/// 2256 K: the pool's tip is narrower than a cell and the coarse particles hold only its mean.
+/// (A first moment cannot help: between two rows the deposit is symmetric.) A quadratic read of
+/// the field across the rows brings 9% to 6.5% only. Run it with --ignored.
 #[test]
 #[ignore = "known failure: 7.5% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
