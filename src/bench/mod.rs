@@ -277,9 +277,9 @@ pub fn heat_accuracy(
                 particles_per_diffusion_length: res,
                 diffusion_number: fo,
                 dx_m: dx,
-                dt_s: t_end / sim.steps as f64,
-                steps: sim.steps,
-                iterations: sim.iterations_total,
+                dt_s: t_end / sim.counters.steps as f64,
+                steps: sim.counters.steps,
+                iterations: sim.counters.iterations_total,
                 wall_s: wall,
                 relative_l2_error: err,
             });
@@ -363,11 +363,11 @@ pub fn flow_step(
     ));
     sim.flow_steps_exactly(gpu, 3, None)?;
     let timer = crate::gpu::Timer::new(gpu, true);
-    let (t0, s0) = (sim.time, sim.flow_steps);
+    let (t0, s0) = (sim.counters.time, sim.counters.flow_steps);
     let start = Instant::now();
     sim.flow_steps_exactly(gpu, steps, Some(&timer))?;
     let wall = start.elapsed().as_secs_f64();
-    let done = sim.flow_steps - s0;
+    let done = sim.counters.flow_steps - s0;
     let mobile = sim.flow.as_ref().map_or(0, |f| f.mobile) as u64;
     // Pairs the two force passes visit: the moving particles' list entries.
     let per_particle = sim.nb.list.entries as f64 / n as f64;
@@ -383,10 +383,10 @@ pub fn flow_step(
             "{:.3e} particle-steps/s, {:.3e} simulated s per wall s, {:.3e} interactions/s, \
              {} moving particles, {} rebuilds in {} steps",
             n as f64 * done as f64 / wall,
-            (sim.time - t0) / wall,
+            (sim.counters.time - t0) / wall,
             pairs as f64 / wall,
             mobile,
-            sim.rebuilds,
+            sim.counters.rebuilds,
             done
         ));
     }

@@ -196,9 +196,7 @@ impl FlowSolver {
         nb: &'a Neighbours,
         heat: &'a HeatSolver,
     ) -> Vec<(&'static str, Res<'a>)> {
-        let mut pool = st.resources();
-        pool.extend(nb.resources());
-        pool.extend(heat.shared_resources());
+        let mut pool = heat.common_pool(st, nb);
         pool.extend([
             ("flow", (&self.params_buf).into()),
             ("flow_flags", (&self.flags).into()),

@@ -183,7 +183,6 @@ impl HeatSolver {
         }
     }
 
-    /// Every named resource the heat kernels use.
     /// What other stages bind of the heat solver: the materials, the clock and ledger, the
     /// reduction partials.
     pub fn shared_resources(&self) -> Vec<(&'static str, Res<'_>)> {
@@ -195,7 +194,9 @@ impl HeatSolver {
         ]
     }
 
-    fn pool<'a>(
+    /// What every stage from the heat solver up binds by name: the particles', the neighbour
+    /// lists' and the heat solver's shared resources.
+    pub fn common_pool<'a>(
         &'a self,
         st: &'a ParticleState,
         nb: &'a Neighbours,
@@ -203,6 +204,16 @@ impl HeatSolver {
         let mut pool = st.resources();
         pool.extend(nb.resources());
         pool.extend(self.shared_resources());
+        pool
+    }
+
+    /// Every named resource the heat kernels use.
+    fn pool<'a>(
+        &'a self,
+        st: &'a ParticleState,
+        nb: &'a Neighbours,
+    ) -> Vec<(&'static str, Res<'a>)> {
+        let mut pool = self.common_pool(st, nb);
         pool.extend([
             ("heat", (&self.heat_params).into()),
             ("bodies", (&self.bodies).into()),
@@ -305,15 +316,23 @@ impl HeatSolver {
         );
     }
 
-    /// Records one linear solve after `cg_init`'s inputs are ready; returns (iterations,
-    /// relative residual). Submits `rec` and reads the solver state between batches.
+    /// Records one linear solve after `cg_init`'s inputs are ready (`first`: the step's first
+    /// pass; a later pass solves for a correction, against the first pass's right-hand side);
+    /// returns (iterations, residual relative to that right-hand side, converged). Submits
+    /// `rec` and reads the solver state between batches.
     fn solve<'g>(
         &mut self,
         gpu: &'g Gpu,
         mut rec: Recorder<'g>,
         timer: Option<&'g Timer>,
+        first: bool,
     ) -> (u32, f32, bool) {
-        self.run(&mut rec, stages::SOLVE_START);
+        let start = if first {
+            stages::SOLVE_START
+        } else {
+            stages::SOLVE_START_LATER
+        };
+        self.run(&mut rec, start);
         let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
         let mut recorded = 0;
         loop {
@@ -342,8 +361,6 @@ impl HeatSolver {
         }
     }
 
-    /// One heat step: of the length last given to `set_dt` when heat owns the clock, else over
-    /// the flow time since the last heat step.
     /// Iterations of the last solve: the first batch of the next (a checkpoint keeps it).
     pub fn last_iterations(&self) -> u32 {
         self.last_iterations
@@ -357,6 +374,8 @@ impl HeatSolver {
         &self.r
     }
 
+    /// One heat step: of the length last given to `set_dt` when heat owns the clock, else over
+    /// the flow time since the last heat step.
     pub fn step<'g>(
         &mut self,
         gpu: &'g Gpu,
@@ -380,7 +399,7 @@ impl HeatSolver {
                 stages::LATER_PASS
             };
             self.run(&mut rec, system);
-            let (iters, residual, converged) = self.solve(gpu, rec, timer);
+            let (iters, residual, converged) = self.solve(gpu, rec, timer, pass == 0);
             stats.unconverged_solves += u32::from(!converged);
             stats.iterations += iters;
             stats.residual = residual;

@@ -5,7 +5,7 @@
 //!
 //! ```text
 //! step:    OPENING (AFTER_FLOW: the step covers the flow time since the last)
-//!          passes: FIRST_PASS or LATER_PASS, solve (SOLVE_START, then CG_ITERATION or
+//!          passes: FIRST_PASS or LATER_PASS, solve (SOLVE_START or SOLVE_START_LATER, then CG_ITERATION or
 //!                  JACOBI_ITERATION in batches until converged), PASS_END
 //!                  ... until T(H) agrees with the solved T: AFTER_LAST_PASS
 //!          CLOSING
@@ -73,6 +73,7 @@ impl crate::gpu::stages::Stage for Stage {
             Stage::Relinearise => "heat_relinearise",
             Stage::SolveInit => "cg_init",
             Stage::Reduce(SolveReduce::Start) => "cg_reduce:start",
+            Stage::Reduce(SolveReduce::StartLater) => "cg_reduce:start_later",
             Stage::Reduce(SolveReduce::CgAlpha) => "cg_reduce:alpha",
             Stage::Reduce(SolveReduce::CgBeta) => "cg_reduce:beta",
             Stage::Reduce(SolveReduce::JacobiNorm) => "cg_reduce:jacobi_norm",
@@ -107,6 +108,8 @@ pub const FIRST_PASS: &[Stage] = &[Stage::State, Stage::Coefficients];
 /// A later pass's: only what the linearisation of H(T) changes.
 pub const LATER_PASS: &[Stage] = &[Stage::State, Stage::Relinearise];
 pub const SOLVE_START: &[Stage] = &[Stage::SolveInit, Stage::Reduce(SolveReduce::Start)];
+/// A later pass's solve, for a correction, against the first pass's right-hand side.
+pub const SOLVE_START_LATER: &[Stage] = &[Stage::SolveInit, Stage::Reduce(SolveReduce::StartLater)];
 pub const CG_ITERATION: &[Stage] = &[
     Stage::Product,
     Stage::Dot,

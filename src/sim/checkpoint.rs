@@ -12,11 +12,10 @@
 //! format, a bad checksum or a short read is refused, never loaded. Files are written atomically
 //! and the newest two kept.
 
-use super::fault::Warnings;
 use super::Simulation;
 use crate::error::{Error, Result};
 use crate::gpu::{buffer, Gpu};
-use crate::heat::{StepControl, StepStats};
+
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -37,23 +36,13 @@ pub struct Header {
     pub sequence: u64,
 }
 
-/// The simulation's counters (everything on the CPU side of a step).
+/// What a checkpoint keeps of the CPU side: the simulation's counters (flattened, so the
+/// file's fields are the counters' own), the probes' series so far and the heat solve's last
+/// iteration count.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Counters {
-    pub time: f64,
-    pub steps: u64,
-    pub iterations_total: u64,
-    pub iterations_max: u32,
-    pub last_step: StepStats,
-    pub last_dt: f64,
-    pub heat_steps: u64,
-    pub flow_steps: u64,
-    pub rebuilds: u64,
-    pub last_heat: f64,
-    pub control: StepControl,
-    pub removed: u32,
-    pub removed_before_step: bool,
-    pub warnings: Warnings,
+    #[serde(flatten)]
+    pub sim: super::Counters,
     pub probes: Vec<super::probes::ProbeSeries>,
     pub heat_last_iterations: u32,
 }
@@ -113,24 +102,11 @@ impl Simulation {
                 case_hash: case_hash.to_owned(),
                 particles: self.state.n,
                 adapter: gpu.describe(),
-                time: self.time,
+                time: self.counters.time,
                 sequence,
             },
             counters: Counters {
-                time: self.time,
-                steps: self.steps,
-                iterations_total: self.iterations_total,
-                iterations_max: self.iterations_max,
-                last_step: self.last_step,
-                last_dt: self.last_dt,
-                heat_steps: self.heat_steps,
-                flow_steps: self.flow_steps,
-                rebuilds: self.rebuilds,
-                last_heat: self.last_heat,
-                control: self.control.clone(),
-                removed: self.removed,
-                removed_before_step: self.removed_before_step,
-                warnings: self.warnings,
+                sim: self.counters.clone(),
                 probes: self.probes.series.clone(),
                 heat_last_iterations: self.heat.last_iterations(),
             },
@@ -158,20 +134,7 @@ impl Simulation {
             gpu.queue.write_buffer(b, 0, bytes);
         }
         let k = &c.counters;
-        self.time = k.time;
-        self.steps = k.steps;
-        self.iterations_total = k.iterations_total;
-        self.iterations_max = k.iterations_max;
-        self.last_step = k.last_step;
-        self.last_dt = k.last_dt;
-        self.heat_steps = k.heat_steps;
-        self.flow_steps = k.flow_steps;
-        self.rebuilds = k.rebuilds;
-        self.last_heat = k.last_heat;
-        self.control = k.control.clone();
-        self.removed = k.removed;
-        self.removed_before_step = k.removed_before_step;
-        self.warnings = k.warnings;
+        self.counters = k.sim.clone();
         self.probes.series = k.probes.clone();
         self.heat.set_last_iterations(k.heat_last_iterations);
         // The surface correction and pair conductances follow from the restored state.

@@ -128,10 +128,10 @@ impl Simulation {
             particle: i,
             position,
             described,
-            time: self.time,
-            steps: self.steps,
-            heat_steps: self.heat_steps,
-            flow_steps: self.flow_steps,
+            time: self.counters.time,
+            steps: self.counters.steps,
+            heat_steps: self.counters.heat_steps,
+            flow_steps: self.counters.flow_steps,
         }))
     }
 
@@ -166,15 +166,16 @@ impl Simulation {
                 };
                 return Err(self.fault_error(gpu, kind, None));
             }
-            self.warnings.picard_passes_exhausted += 1;
+            self.counters.warnings.picard_passes_exhausted += 1;
             let m = s.mismatch as f64;
-            self.warnings.picard_mismatch_max_k = self.warnings.picard_mismatch_max_k.max(m);
+            self.counters.warnings.picard_mismatch_max_k =
+                self.counters.warnings.picard_mismatch_max_k.max(m);
         }
-        let floor = HEAT_DT_FLOOR * self.control.limit();
-        if self.control.next() < floor {
+        let floor = HEAT_DT_FLOOR * self.counters.control.limit();
+        if self.counters.control.next() < floor {
             let kind = Kind::StepFloor {
                 what: "heat",
-                dt: self.control.next(),
+                dt: self.counters.control.next(),
                 floor,
             };
             return Err(self.fault_error(gpu, kind, None));
@@ -259,7 +260,7 @@ impl Simulation {
         let Some(inj) = self.injection else {
             return;
         };
-        if self.time < inj.time {
+        if self.counters.time < inj.time {
             return;
         }
         self.injection = None;

@@ -14,7 +14,7 @@ pub mod summary;
 use crate::case::Case;
 use crate::error::{Error, Result};
 use crate::flow::{BatchEnd, FlowFault, FlowSolver};
-use crate::gpu::{buffer, Gpu, Kernel, Recorder, Res, Timer};
+use crate::gpu::{buffer, Gpu, Kernel, Recorder, Timer};
 use crate::heat::{HeatSolver, StepControl, StepStats};
 use crate::neighbours::{Grid, Neighbours};
 use crate::state::lattice as particles;
@@ -22,6 +22,7 @@ pub use crate::state::Snapshot;
 use crate::state::{ParticleState, SimState};
 pub use audit::{Audit, Energy};
 pub use probes::Probes;
+use serde::{Deserialize, Serialize};
 use std::rc::Rc;
 
 /// What changed since the heat solver's geometry (surface correction, pair conductances) was
@@ -35,16 +36,9 @@ enum Geometry {
     Stale,
 }
 
-pub struct Simulation {
-    pub case: Case,
-    pub state: ParticleState,
-    pub nb: Neighbours,
-    pub heat: HeatSolver,
-    pub flow: Option<FlowSolver>,
-    pub probes: Probes,
-    sampler: crate::output::slices::Sampler,
-    audit: Rc<Kernel>,
-    audit_b: crate::gpu::Bindings,
+/// The simulation's counters: everything on the CPU side of a step, kept whole by a checkpoint.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct Counters {
     /// simulated time (s), as the CPU schedules it
     pub time: f64,
     pub steps: u64,
@@ -61,17 +55,31 @@ pub struct Simulation {
     /// neighbour-list rebuilds after the first
     pub rebuilds: u64,
     /// simulated time of the last heat step (s)
-    last_heat: f64,
-    /// what changed since the heat geometry was computed
-    heat_geometry: Geometry,
+    pub last_heat: f64,
     /// the heat step's length, by its time error
     pub control: StepControl,
     /// particles evaporated by the end of the last heat step
-    removed: u32,
+    pub removed: u32,
     /// the last heat step removed particles
-    removed_before_step: bool,
+    pub removed_before_step: bool,
     /// what went wrong without stopping the run
     pub warnings: fault::Warnings,
+}
+
+pub struct Simulation {
+    pub case: Case,
+    pub state: ParticleState,
+    pub nb: Neighbours,
+    pub heat: HeatSolver,
+    pub flow: Option<FlowSolver>,
+    pub probes: Probes,
+    sampler: crate::output::slices::Sampler,
+    audit: Rc<Kernel>,
+    audit_b: crate::gpu::Bindings,
+    /// the CPU side of the step: clock, counts, step control (what a checkpoint keeps)
+    pub counters: Counters,
+    /// what changed since the heat geometry was computed
+    heat_geometry: Geometry,
     /// where the fault that stopped the run is (m)
     fault_at: std::cell::Cell<Option<[f64; 3]>>,
     /// a fault the tests inject (EBWELD_INJECT)
@@ -99,7 +107,7 @@ impl Simulation {
             f
         });
         let mut probes = Probes::new(gpu, &case);
-        let pool = pool(&state, &nb, &heat);
+        let pool = heat.common_pool(&state, &nb);
         probes.bind(gpu, &pool);
         let audit = gpu.kernel("audit", &[]);
         let audit_b = audit.bind(gpu, &pool);
@@ -115,21 +123,23 @@ impl Simulation {
             sampler,
             audit,
             audit_b,
-            time: 0.0,
-            steps: 0,
-            iterations_total: 0,
-            iterations_max: 0,
-            last_step: StepStats::default(),
-            last_dt: 0.0,
-            heat_steps: 0,
-            flow_steps: 0,
-            rebuilds: 0,
-            last_heat: 0.0,
+            counters: Counters {
+                time: 0.0,
+                steps: 0,
+                iterations_total: 0,
+                iterations_max: 0,
+                last_step: StepStats::default(),
+                last_dt: 0.0,
+                heat_steps: 0,
+                flow_steps: 0,
+                rebuilds: 0,
+                last_heat: 0.0,
+                control,
+                removed: 0,
+                removed_before_step: false,
+                warnings: Default::default(),
+            },
             heat_geometry: Geometry::Current,
-            control,
-            removed: 0,
-            removed_before_step: false,
-            warnings: Default::default(),
             fault_at: Default::default(),
             injection: fault::Injection::from_env(),
         };
@@ -145,16 +155,16 @@ impl Simulation {
 
     /// The heat step to take next (s).
     pub fn heat_dt(&self) -> f64 {
-        self.control.next()
+        self.counters.control.next()
     }
 
     /// One heat step of length dt (heat-only runs).
     pub fn step(&mut self, gpu: &Gpu, dt: f64, timer: Option<&Timer>) -> Result<StepStats> {
         self.heat.set_dt(gpu, dt);
         let s = self.heat_step(gpu, timer)?;
-        self.time += dt;
-        self.last_dt = dt;
-        self.steps += 1;
+        self.counters.time += dt;
+        self.counters.last_dt = dt;
+        self.counters.steps += 1;
         self.sample_probes(gpu);
         Ok(s)
     }
@@ -168,22 +178,22 @@ impl Simulation {
         let s = self.heat.step(gpu, &self.state, &self.nb, timer);
         // Right after metal boiled off, the conduction around the new hole starts afresh: the
         // step's change differs from the last one's by an event, not by the step's error.
-        let estimate = if self.removed_before_step {
+        let estimate = if self.counters.removed_before_step {
             None
         } else {
             Some(s.time_error as f64)
         };
-        self.control.taken(s.dt as f64, estimate);
+        self.counters.control.taken(s.dt as f64, estimate);
         // Evaporated particles leave holes: the free-surface correction must see them.
-        self.removed_before_step = s.removed != self.removed;
-        if self.removed_before_step {
-            self.removed = s.removed;
+        self.counters.removed_before_step = s.removed != self.counters.removed;
+        if self.counters.removed_before_step {
+            self.counters.removed = s.removed;
             self.heat_geometry = Geometry::Stale;
         }
-        self.heat_steps += 1;
-        self.iterations_total += s.iterations as u64;
-        self.iterations_max = self.iterations_max.max(s.iterations);
-        self.last_step = s;
+        self.counters.heat_steps += 1;
+        self.counters.iterations_total += s.iterations as u64;
+        self.counters.iterations_max = self.counters.iterations_max.max(s.iterations);
+        self.counters.last_step = s;
         self.guard_heat_step(gpu, &s)?;
         Ok(s)
     }
@@ -200,9 +210,9 @@ impl Simulation {
         if self.flow.is_some() {
             return self.advance_flow(gpu, t_end, timer, each);
         }
-        while self.time < t_end * (1.0 - 1e-12) - 1e-15 {
+        while self.counters.time < t_end * (1.0 - 1e-12) - 1e-15 {
             let dt = self.heat_dt();
-            let left = t_end - self.time;
+            let left = t_end - self.counters.time;
             // Split what is left evenly rather than leave a sliver of a step.
             let k = (left / dt * (1.0 - 1e-9)).ceil().max(1.0);
             self.inject_due(gpu);
@@ -226,9 +236,9 @@ impl Simulation {
     ) -> Result<()> {
         let conduction = self.case.spec.physics.conduction;
         let every = self.case.spec.flow.heat_every.unwrap_or(u32::MAX);
-        while self.time < t_end * (1.0 - 1e-9) {
+        while self.counters.time < t_end * (1.0 - 1e-9) {
             let target = if conduction {
-                t_end.min(self.last_heat + self.heat_dt())
+                t_end.min(self.counters.last_heat + self.heat_dt())
             } else {
                 t_end
             };
@@ -251,7 +261,7 @@ impl Simulation {
                 gpu.check()?;
                 let floor = fault::FLOW_DT_FLOOR * crate::estimate::flow_dt(&self.case);
                 // dt_allowed is 0 until a batch has taken a step.
-                let stepped = st.flow_steps as u64 > self.flow_steps;
+                let stepped = st.flow_steps as u64 > self.counters.flow_steps;
                 if stepped && st.dt_allowed > 0.0 && (st.dt_allowed as f64) < floor {
                     let kind = fault::Kind::StepFloor {
                         what: "flow",
@@ -260,18 +270,18 @@ impl Simulation {
                     };
                     return Err(self.fault_error(gpu, kind, None));
                 }
-                since_heat += (st.flow_steps as u64 - self.flow_steps) as u32;
-                self.flow_steps = st.flow_steps as u64;
-                self.steps = self.flow_steps;
-                self.last_dt = st.dt_allowed as f64;
-                self.time = if end == BatchEnd::Target {
+                since_heat += (st.flow_steps as u64 - self.counters.flow_steps) as u32;
+                self.counters.flow_steps = st.flow_steps as u64;
+                self.counters.steps = self.counters.flow_steps;
+                self.counters.last_dt = st.dt_allowed as f64;
+                self.counters.time = if end == BatchEnd::Target {
                     target
                 } else {
                     st.time as f64
                 };
                 if end == BatchEnd::Rebuild {
                     self.nb.rebuild(gpu, timer);
-                    self.rebuilds += 1;
+                    self.counters.rebuilds += 1;
                     let flow = self.flow.as_mut().unwrap();
                     flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
                     self.heat_geometry = Geometry::Stale;
@@ -288,7 +298,7 @@ impl Simulation {
             }
             if conduction {
                 self.heat_step(gpu, timer)?;
-                self.last_heat = self.time;
+                self.counters.last_heat = self.counters.time;
                 // Melting and freezing change which solids border the liquid.
                 let flow = self.flow.as_mut().unwrap();
                 flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
@@ -309,21 +319,21 @@ impl Simulation {
         steps: u64,
         timer: Option<&Timer>,
     ) -> Result<()> {
-        let goal = self.flow_steps + steps;
-        while self.flow_steps < goal {
+        let goal = self.counters.flow_steps + steps;
+        while self.counters.flow_steps < goal {
             let flow = self
                 .flow
                 .as_mut()
                 .ok_or_else(|| Error::Other("no flow".into()))?;
-            let left = (goal - self.flow_steps) as u32;
+            let left = (goal - self.counters.flow_steps) as u32;
             let (end, st) = flow
                 .run(gpu, &self.state, &self.nb, &self.heat, 1e9, left, timer)
                 .map_err(|f| self.fault(gpu, f))?;
-            self.flow_steps = st.flow_steps as u64;
-            self.time = st.time as f64;
+            self.counters.flow_steps = st.flow_steps as u64;
+            self.counters.time = st.time as f64;
             if end == BatchEnd::Rebuild {
                 self.nb.rebuild(gpu, timer);
-                self.rebuilds += 1;
+                self.counters.rebuilds += 1;
                 let flow = self.flow.as_mut().unwrap();
                 flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
             }
@@ -346,7 +356,7 @@ impl Simulation {
         rec.submit();
         let n = self.probes.series.len() as u64;
         let v: Vec<f32> = buffer::read(gpu, &self.probes.values, 0, n);
-        let t = self.time;
+        let t = self.counters.time;
         self.probes.push(t, &v);
     }
 
@@ -368,7 +378,7 @@ impl Simulation {
         w: u32,
         h: u32,
     ) -> Vec<crate::output::slices::SlicePixel> {
-        let pool = pool(&self.state, &self.nb, &self.heat);
+        let pool = self.heat.common_pool(&self.state, &self.nb);
         let n = self.state.n as u64;
         let dx = self.case.dx();
         self.sampler.sample(gpu, &pool, n, plane, view, (w, h), dx)
@@ -389,7 +399,7 @@ impl Simulation {
 
     /// Where the beam's axis is now (m), and where it started.
     pub fn beam_track(&self) -> Option<crate::weld::BeamTrack> {
-        crate::weld::metrics::beam_track(&self.case, self.time)
+        crate::weld::metrics::beam_track(&self.case, self.counters.time)
     }
 
     pub fn snapshot(&self, gpu: &Gpu) -> Snapshot {
@@ -400,16 +410,4 @@ impl Simulation {
             self.flow.as_ref().map(|f| &f.pc),
         )
     }
-}
-
-/// Named resources for kernels outside the solvers (probes, pictures, weld answers).
-fn pool<'a>(
-    st: &'a ParticleState,
-    nb: &'a Neighbours,
-    heat: &'a HeatSolver,
-) -> Vec<(&'static str, Res<'a>)> {
-    let mut pool = st.resources();
-    pool.extend(nb.resources());
-    pool.extend(heat.shared_resources());
-    pool
 }

@@ -193,7 +193,7 @@ fn pictures_at(
     let width = sim.case.spec.output.image_width;
     let (t_min, t_melt, t_boil) = temperature_scale(&sim.case);
     let beam = sim.beam_track();
-    let time = sim.time;
+    let time = sim.counters.time;
     let title = |view: &str| {
         let b = beam.as_ref().map_or(String::new(), |b| {
             format!(", beam x = {:.2} mm", b.now_x * 1e3)
@@ -275,7 +275,7 @@ pub fn vtk_frame(sim: &Simulation, s: &Snapshot, dir: &Path, frame: usize) -> Re
         .iter()
         .map(|m| m.boiling_temperature)
         .collect();
-    vtk::write(&path, s, &t_boil, sim.time)?;
+    vtk::write(&path, s, &t_boil, sim.counters.time)?;
     Ok(path)
 }
 

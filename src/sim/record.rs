@@ -32,7 +32,11 @@ pub(super) struct Output {
 impl Output {
     /// A row of series.csv, once per simulated time.
     pub(super) fn row(&mut self, gpu: &Gpu, sim: &Simulation) -> Result<()> {
-        if self.rows.last().is_some_and(|r| r.time == sim.time) {
+        if self
+            .rows
+            .last()
+            .is_some_and(|r| r.time == sim.counters.time)
+        {
             return Ok(());
         }
         self.row_from(sim, &sim.audit(gpu), &sim.snapshot(gpu))
@@ -45,19 +49,23 @@ impl Output {
         a: &super::Audit,
         snap: &crate::state::Snapshot,
     ) -> Result<()> {
-        if self.rows.last().is_some_and(|r| r.time == sim.time) {
+        if self
+            .rows
+            .last()
+            .is_some_and(|r| r.time == sim.counters.time)
+        {
             return Ok(());
         }
         let pool = outputs::melt_pool(sim, snap);
         let row = SeriesRow {
-            time: sim.time,
+            time: sim.counters.time,
             beam_x: sim.beam_track().map_or(0.0, |b| b.now_x),
             max_temperature: a.max_temperature_now,
             pool,
             absorbed: a.energy.absorbed_j,
             stored: a.energy.enthalpy_change_j,
-            dt: sim.last_dt,
-            iterations: sim.last_step.iterations,
+            dt: sim.counters.last_dt,
+            iterations: sim.counters.last_step.iterations,
         };
         self.series += &row.csv();
         self.series.push('\n');
@@ -77,7 +85,7 @@ impl Output {
             let e = &a.energy;
             let w =
                 crate::weld::measure(&sim.case, &snap, &b, e.evaporated_mass_kg, e.transmitted_j);
-            f.push_str(&weld_row(sim.time, b.now_x, &w));
+            f.push_str(&weld_row(sim.counters.time, b.now_x, &w));
             f.push('\n');
             crate::output::write_atomic(&self.weld_path, f.as_bytes())?;
             self.weld_answers = Some(w);
@@ -93,7 +101,7 @@ impl Output {
         }
         if vtk {
             let p = outputs::vtk_frame(sim, &snap, &out.join("vtk"), self.frame)?;
-            self.vtk_frames.push((sim.time, p));
+            self.vtk_frames.push((sim.counters.time, p));
             outputs::vtk_collection(&out.join("vtk"), &self.vtk_frames)?;
         }
         self.frame += 1;

@@ -118,7 +118,11 @@ fn resume(
     })?;
     out.restore(saved.output)?;
     if !quiet {
-        eprintln!("resuming from {} at t = {:.6e} s", path.display(), sim.time);
+        eprintln!(
+            "resuming from {} at t = {:.6e} s",
+            path.display(),
+            sim.counters.time
+        );
     }
     Ok(saved.state)
 }
@@ -145,10 +149,10 @@ fn summary_at(
         title: sim.case.spec.title.clone(),
         adapter: gpu.describe(),
         particles: sim.particles(),
-        steps: sim.steps,
-        sim_time: sim.time,
+        steps: sim.counters.steps,
+        sim_time: sim.counters.time,
         wall_time: wall,
-        particle_steps_per_second: sim.particles() as f64 * sim.steps as f64 / wall,
+        particle_steps_per_second: sim.particles() as f64 * sim.counters.steps as f64 / wall,
         peak_temperature: a.peak_temperature,
         fused_particles: a.fused_particles,
         weld,
@@ -166,24 +170,24 @@ fn summary_at(
         },
         heat: HeatSummary {
             solver: format!("{:?}", sim.case.spec.numerics.heat_solver).to_lowercase(),
-            iterations_total: sim.iterations_total,
-            iterations_max: sim.iterations_max,
-            steps: sim.heat_steps,
-            dt: sim.time / sim.heat_steps.max(1) as f64,
-            time_error: sim.control.summary(),
+            iterations_total: sim.counters.iterations_total,
+            iterations_max: sim.counters.iterations_max,
+            steps: sim.counters.heat_steps,
+            dt: sim.counters.time / sim.counters.heat_steps.max(1) as f64,
+            time_error: sim.counters.control.summary(),
         },
         flow: sim.flow.as_ref().map(|_| FlowSummary {
             sound_speed: crate::estimate::sound_speed(&sim.case),
-            dt: sim.last_dt,
+            dt: sim.counters.last_dt,
             dt_at_rest: crate::estimate::flow_dt(&sim.case),
-            dt_mean: sim.time / sim.flow_steps.max(1) as f64,
-            steps: sim.flow_steps,
-            neighbour_rebuilds: sim.rebuilds,
+            dt_mean: sim.counters.time / sim.counters.flow_steps.max(1) as f64,
+            steps: sim.counters.flow_steps,
+            neighbour_rebuilds: sim.counters.rebuilds,
             density: format!("{:?}", sim.case.spec.flow.density).to_lowercase(),
-            heat_steps: sim.heat_steps,
+            heat_steps: sim.counters.heat_steps,
         }),
         probes: sim.probes.series.clone(),
-        warnings: sim.warnings,
+        warnings: sim.counters.warnings,
         kernel_seconds: timer.map(|timer| {
             timer
                 .profile()
@@ -254,12 +258,12 @@ pub fn run(gpu: &Gpu, case: Case, opts: &RunOptions) -> Result<Summary> {
 }
 
 fn show_progress(pb: &indicatif::ProgressBar, s: &Simulation, end: f64, depth: f64) {
-    pb.set_position((1000.0 * s.time / end) as u64);
+    pb.set_position((1000.0 * s.counters.time / end) as u64);
     pb.set_message(format!(
         "t = {:.4} / {end:.4} s, step {}, dt {:.2e} s, melt depth {:.2} mm",
-        s.time,
-        s.steps,
-        s.last_dt,
+        s.counters.time,
+        s.counters.steps,
+        s.counters.last_dt,
         depth * 1e3
     ));
 }
@@ -278,7 +282,7 @@ fn interrupted(
         return e;
     }
     Error::Interrupted {
-        time: sim.time,
+        time: sim.counters.time,
         what: format!(
             "{sig} received; a checkpoint and the outputs so far are written (continue with --resume)"
         ),
@@ -317,15 +321,15 @@ fn time_loop(
     loop {
         let target = st.next;
         let stepped = sim.advance_to(gpu, target, timer, &mut |s: &Simulation| {
-            if s.time >= st.next_row * (1.0 - 1e-9) && row_error.is_none() {
+            if s.counters.time >= st.next_row * (1.0 - 1e-9) && row_error.is_none() {
                 row_error = out.row(gpu, s).err();
-                st.next_row = (s.time / every).floor() * every + every;
+                st.next_row = (s.counters.time / every).floor() * every + every;
             }
             // A checkpoint by wall time, between steps.
             if ck_wall > 0.0
                 && last_ck_wall.elapsed().as_secs_f64() >= ck_wall
                 && row_error.is_none()
-                && s.time < end * (1.0 - 1e-12)
+                && s.counters.time < end * (1.0 - 1e-12)
             {
                 row_error = write_checkpoint(gpu, s, out, &st, &opts.out, None).err();
                 st.sequence += 1;
@@ -351,10 +355,10 @@ fn time_loop(
             break;
         }
         st.next = (st.next + interval).min(end);
-        if sim.time >= st.next_checkpoint * (1.0 - 1e-9) {
+        if sim.counters.time >= st.next_checkpoint * (1.0 - 1e-9) {
             write_checkpoint(gpu, sim, out, &st, &opts.out, None)?;
             st.sequence += 1;
-            st.next_checkpoint = (sim.time / ck_every).floor() * ck_every + ck_every;
+            st.next_checkpoint = (sim.counters.time / ck_every).floor() * ck_every + ck_every;
             last_ck_wall = Instant::now();
         }
         // The summary so far, so that a run killed later still has one.

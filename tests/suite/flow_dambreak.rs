@@ -26,7 +26,11 @@ fn surge_front(flow: &str) -> (f64, Vec<(f64, f64, f64)>, u64) {
         sq += ((z - z_exp) / z_exp).powi(2);
         track.push((t_star, z, z_exp));
     }
-    ((sq / data.len() as f64).sqrt(), track, sim.flow_steps)
+    (
+        (sq / data.len() as f64).sqrt(),
+        track,
+        sim.counters.flow_steps,
+    )
 }
 
 /// The front of a run with `flow` in its [flow] table, printed against the experiment; its
@@ -84,7 +88,7 @@ fn twenty_thousand_steps_stay_finite_and_inside() {
     let text = dambreak::case_text(a, 10, 10.0, "");
     let mut sim = Simulation::new(&gpu, case::from_str(&text, "dambreak.toml").unwrap()).unwrap();
     let mut t = 0.0;
-    while sim.flow_steps < 20_000 {
+    while sim.counters.flow_steps < 20_000 {
         t += 0.25;
         // A fault (not a number, a particle leaving the domain) is an error here.
         sim.advance_to(&gpu, t, None, &mut |_| {}).unwrap();
@@ -104,7 +108,7 @@ fn twenty_thousand_steps_stay_finite_and_inside() {
     println!(
         "{} flow steps to t = {:.3} s, {} neighbour rebuilds, kinetic energy now {:.3e} J, \
          {outside} particles outside the domain, all finite: {finite}",
-        sim.flow_steps, sim.time, sim.rebuilds, s.kinetic
+        sim.counters.flow_steps, sim.counters.time, sim.counters.rebuilds, s.kinetic
     );
     assert!(finite);
     assert_eq!(outside, 0);

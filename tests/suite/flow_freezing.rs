@@ -108,7 +108,7 @@ fn frozen_drop_stops_and_stays_where_it_froze() {
          ({} flow steps); 0.3 s later its particles had moved {drift:.2e} m at most, top speed \
          {speed:.2e} m/s, hottest {hottest:.1} K",
         moved_while_liquid * 1e3,
-        sim.flow_steps
+        sim.counters.flow_steps
     );
     assert!(
         moved_while_liquid > 1e-4,

@@ -35,7 +35,7 @@ fn poiseuille_profile_of_the_laminar_term() {
     let rms = (sq / count as f64).sqrt();
     println!(
         "Poiseuille, 20 particles across, {} flow steps: largest error {:.4} of u_max = {u_max:.3e} m/s, RMS {rms:.4}",
-        sim.flow_steps, worst
+        sim.counters.flow_steps, worst
     );
     assert!(worst <= 0.02, "largest error {worst:.4} of u_max");
 }
@@ -85,7 +85,7 @@ fn laplace_pressure_of_a_drop_at_rest() {
     println!(
         "drop at rest, R = {r_eq:.4e} m ({} particles, {} flow steps): inside {p:.2} Pa, Laplace 2 sigma / R = {exact:.2} Pa, error {:+.2}%",
         snap.len(),
-        sim.flow_steps,
+        sim.counters.flow_steps,
         100.0 * e
     );
     assert!(e.abs() <= 0.05, "Laplace pressure error {e:.4}");
@@ -146,7 +146,7 @@ fn oscillating_drop_keeps_rayleighs_period() {
     println!(
         "oscillating drop, R = {r_eq:.4e} m ({} particles, {} flow steps): period {measured:.5} s, Rayleigh {exact:.5} s, error {:+.2}% ({} crossings)",
         snap.len(),
-        sim.flow_steps,
+        sim.counters.flow_steps,
         100.0 * err,
         crossings.len()
     );
@@ -193,7 +193,7 @@ fn a_drop_five_particles_across_stays_whole() {
     println!(
         "drop of {} particles (5 across), {} flow steps: finite {finite}, removed {removed}, outflow {outflow:e} kg, fastest {speed:.3e} m/s (capillary scale sqrt(sigma / (rho R)) = {:.3e})",
         snap.len(),
-        sim.flow_steps,
+        sim.counters.flow_steps,
         (sigma / (1000.0 * r)).sqrt()
     );
     assert!(finite && removed == 0 && outflow == 0.0);
@@ -231,7 +231,7 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     }
     println!(
         "slot bridge, {} flow steps: finite {finite}, outflow {outflow:e} kg, liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
-        sim.flow_steps
+        sim.counters.flow_steps
     );
     assert!(finite && outflow == 0.0 && below == 0);
 }

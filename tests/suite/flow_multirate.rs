@@ -59,17 +59,17 @@ fn run(flow: bool, heat_dt: Option<f64>) -> (ebweld::state::Snapshot, u64, f64) 
     let start = std::time::Instant::now();
     sim.advance_to(&gpu, 0.04, None, &mut |_| {}).unwrap();
     let a = sim.audit(&gpu);
-    let te = sim.control.summary();
+    let te = sim.counters.control.summary();
     println!(
         "flow {flow}, heat step {}: {} heat steps ({:.2e} to {:.2e} s), estimated time error \
          {:.2e} per step (mean), {} flow steps, {:.1} s wall; {} fused, peak {:.0} K, energy \
          balance {:.1e}",
         heat_dt.map_or("default".into(), |d| format!("{d} s")),
-        sim.heat_steps,
+        sim.counters.heat_steps,
         te.dt_min_s,
         te.dt_max_s,
         te.mean,
-        sim.flow_steps,
+        sim.counters.flow_steps,
         start.elapsed().as_secs_f64(),
         a.fused_particles,
         a.peak_temperature,

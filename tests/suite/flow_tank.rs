@@ -76,10 +76,14 @@ fn hydrostatic_tank_settles_to_rho_g_h() {
          rho g H = {expected:.1} Pa, relative error {rel:.2e}; gradient {gradient:.0} Pa/m \
          (rho g = {:.0}); mean kinetic energy first third {early:.2e} J, last third {late:.2e} J \
          (potential energy scale {potential:.2e} J); {escaped} particles outside the tank",
-        sim.flow_steps,
+        sim.counters.flow_steps,
         rho * 9.81
     );
-    assert!(sim.flow_steps >= 5000, "only {} steps", sim.flow_steps);
+    assert!(
+        sim.counters.flow_steps >= 5000,
+        "only {} steps",
+        sim.counters.flow_steps
+    );
     assert_eq!(escaped, 0, "particles went through a wall");
     assert!(rel <= 0.03, "floor pressure off by {:.2}%", rel * 100.0);
     assert!(late < early, "kinetic energy did not decay");

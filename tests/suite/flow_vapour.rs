@@ -71,7 +71,7 @@ fn gas_slab_expands_into_vacuum_as_the_isothermal_rarefaction() {
     }
     println!(
         "gas slab, 100 particles per half, {} flow steps: density error {l1:.4} mean, {worst:.4} largest (of rho0); velocity in the fan {worst_u:.4} of c at most",
-        sim.flow_steps
+        sim.counters.flow_steps
     );
     // The mean over the fan; the head (xi = -c), a kink in the exact profile, is smoothed over
     // the kernel, and there the velocity is off by up to 0.8 c (printed above, not asserted).

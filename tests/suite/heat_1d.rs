@@ -27,8 +27,8 @@ fn run_bar(per_length: u32, periodic: bool, solver: &str) -> Outcome {
     let (error, profile) = erfc_bar::error(&sim.snapshot(&gpu), t_end);
     Outcome {
         error,
-        iterations: sim.iterations_total,
-        steps: sim.steps,
+        iterations: sim.counters.iterations_total,
+        steps: sim.counters.steps,
         wall,
         profile,
     }

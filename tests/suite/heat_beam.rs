@@ -56,7 +56,7 @@ fn adiabatic_block_conserves_the_beam_energy() {
         e.transmitted_j,
         a.peak_temperature,
         a.fused_particles,
-        sim.steps
+        sim.counters.steps
     );
     // 150 W x 0.8 for 0.2 s
     assert!(
@@ -87,8 +87,8 @@ fn hard_case_twenty_times_nominal_power() {
         e.evaporated_mass_kg,
         e.balance_rel_error,
         a.peak_temperature,
-        sim.steps,
-        sim.iterations_max
+        sim.counters.steps,
+        sim.counters.iterations_max
     );
     assert!(a.peak_temperature.is_finite() && a.peak_temperature > 3000.0);
     assert!(e.evaporated_mass_kg > 0.0, "this power must boil metal off");
@@ -226,7 +226,11 @@ time_error = 0.2
     let c = case::from_str(&text, "plate.toml").unwrap();
     let mut sim = Simulation::new(&gpu, c).unwrap();
     sim.advance_to(&gpu, t_end, None, &mut |_| {}).unwrap();
-    println!("{} particles, {} steps", sim.particles(), sim.steps);
+    println!(
+        "{} particles, {} steps",
+        sim.particles(),
+        sim.counters.steps
+    );
     for (series, &y) in sim.probes.series.iter().zip(&probe_y) {
         // Against the line source on the axis, and against line sources spread over the
         // beam's footprint (the problem actually posed).

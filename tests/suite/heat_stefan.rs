@@ -120,7 +120,7 @@ fn melt_front_follows_neumann_at_two_step_sizes() {
              particles completely; {} solver iterations; energy balance {:.1e}",
             s * 1e3,
             melted_in_first_step,
-            sim.iterations_total,
+            sim.counters.iterations_total,
             a.energy.balance_rel_error
         );
         assert!(

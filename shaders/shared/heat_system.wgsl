@@ -1,0 +1,13 @@
+// What the two kernels that build a heat pass's linear system (heat_coefficients.wgsl for the
+// first pass, heat_relinearise.wgsl for later ones) read, and the system they write:
+// system[i] = (diagonal, right-hand side, and the fixed neighbours' sums in z and w).
+
+@group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
+@group(0) @binding(3) var<storage, read> info: array<u32>;
+@group(0) @binding(4) var<storage, read> thermal: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read> enthalpy: array<vec2<f32>>;
+@group(0) @binding(7) var<storage, read> nbr_offset: array<u32>;
+@group(0) @binding(8) var<storage, read> sim: SimState;
+@group(0) @binding(9) var<storage, read_write> system: array<vec4<f32>>;
+@group(0) @binding(10) var<storage, read> beam_share: array<f32>;
+@group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
