@@ -76,15 +76,15 @@ modes! {
     SolveReduce {
         /// the start of a step's first solve: r.z and r.r, the residual's reference |b|
         Start = "REDUCE_START",
-        /// the start of a later pass's solve (a correction): r.z and r.r; the reference stays
-        /// the first pass's |b|, so a correction is solved to the step's accuracy, not its own
-        StartLater = "REDUCE_START_LATER",
         /// CG: alpha = r.z / p.q
         CgAlpha = "REDUCE_CG_ALPHA",
         /// CG: beta and the convergence test
         CgBeta = "REDUCE_CG_BETA",
         /// Jacobi: the convergence test
         JacobiNorm = "REDUCE_JACOBI_NORM",
+        /// the start of a later pass's solve (a correction): r.z and r.r; the reference stays
+        /// the first pass's |b|, so a correction is solved to the step's accuracy, not its own
+        StartLater = "REDUCE_START_LATER",
     }
 }
 

@@ -15,7 +15,6 @@
 use super::Simulation;
 use crate::error::{Error, Result};
 use crate::gpu::{buffer, Gpu};
-
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
