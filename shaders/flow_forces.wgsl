@@ -29,7 +29,7 @@
 #import kernel
 #import flags
 #import flow
-#import chunk_entry
+#import mobile_chunk_entry
 
 override VISCOUS: bool = false;
 override CAPILLARY: bool = false;
@@ -43,14 +43,9 @@ override CAPILLARY: bool = false;
 @group(0) @binding(7) var<storage, read> wall_vel: array<vec4<f32>>;
 @group(0) @binding(8) var<storage, read> normal: array<vec4<f32>>;
 @group(0) @binding(9) var<storage, read> thermal: array<vec4<f32>>;
-@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-fn per_particle(slot: u32) {
-    if (rate_stage_skipped()) {
-        return;
-    }
-    let i = mobile_idx[slot];
+fn per_particle(i: u32) {
     let pi = pos[i];
     let vi = vel[i];
     let pci = pc[i];

@@ -16,23 +16,19 @@
 #import kernel
 #import flags
 #import flow
-#import chunk_entry
+#import mobile_chunk_entry
+#import list_neighbour
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(6) var<storage, read_write> normal: array<vec4<f32>>;
-@group(0) @binding(16) var<storage, read> mobile_idx: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 const FREE_SURFACE_FACTOR: f32 = 2.0;
 
-fn per_particle(slot: u32) {
-    if (rate_stage_skipped()) {
-        return;
-    }
-    let i = mobile_idx[slot];
+fn per_particle(i: u32) {
     let pi = pos[i].xyz;
     let support = 2.0 * params.h;
     var n = vec3<f32>(0.0);
@@ -40,18 +36,11 @@ fn per_particle(slot: u32) {
     var sum = self_vol * kernel_w(0.0);
     let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     for (var k = span.x; k < span.y; k = k + 1u) {
-        let e = nbr_list[k];
-        let j = entry_index(e);
-        if (has(info[j], REMOVED)) {
-            continue;
-        }
-        let pj = pos[j];
-        let r = pi - (pj.xyz + entry_shift(e));
-        let len = length(r);
-        if (len < support && len > 0.0) {
-            let vol = pj.w / vel[j].w;
-            n = n + vol * kernel_dw(len) / len * r;
-            sum = sum + vol * kernel_w(len);
+        let nb = list_neighbour(k, pi);
+        if (nb.live && nb.len < support && nb.len > 0.0) {
+            let vol = nb.p.w / vel[nb.j].w;
+            n = n + vol * kernel_dw(nb.len) / nb.len * nb.r;
+            sum = sum + vol * kernel_w(nb.len);
         }
     }
     normal[i] = vec4<f32>(FREE_SURFACE_FACTOR * n, params.h * depth_of(sum));

@@ -14,6 +14,7 @@
 #import kernel
 #import flags
 #import chunk_entry
+#import list_neighbour
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
@@ -45,17 +46,13 @@ fn per_particle(i: u32) {
     var m: array<f32, 36>;
     let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     for (var k = span.x; k < span.y; k = k + 1u) {
-        let e = nbr_list[k];
-        let j = entry_index(e);
-        if (has(info[j], REMOVED)) {
+        let nb = list_neighbour(k, pi);
+        if (!nb.live) {
             continue;
         }
-        let pj = pos[j];
-        let r = pi - (pj.xyz + entry_shift(e));
-        let len = length(r);
-        let vj = pj.w / vel[j].w;
-        let w = -vj * kernel_dw(len) / len;
-        let d = r * inv_h;
+        let vj = nb.p.w / vel[nb.j].w;
+        let w = -vj * kernel_dw(nb.len) / nb.len;
+        let d = nb.r * inv_h;
         let rr = components(d);
         let inv_d2 = 1.0 / dot(d, d);
         for (var p = 0u; p < 6u; p = p + 1u) {

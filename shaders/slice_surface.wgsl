@@ -55,20 +55,19 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
         for (var s = 0u; s < segments; s = s + 1u) {
             let seg = cell_segment(c, s);
             for (var j = seg.a; j < seg.b; j = j + 1u) {
-                let inf = info[j];
-                if (has(inf, REMOVED)) {
+                let nb = neighbour_image(j, seg.offset, top);
+                if (!nb.live) {
                     continue;
                 }
                 any_particle = true;
-                let pj = pos[j];
-                let d = top.xy - (pj.xy + seg.offset.xy);
+                let d = nb.r.xy;
                 let d2 = dot(d, d);
-                let pz = pj.z + seg.offset.z;
+                let pz = nb.p.z + seg.offset.z;
                 // Most candidates are out of reach of the column or of this layer's heights.
                 if (d2 >= support * support || pz < z_low.x - support || pz > z_high.w + support) {
                     continue;
                 }
-                let vol = pj.w / vel[j].w;
+                let vol = nb.p.w / vel[j].w;
                 let zl = z_low - pz;
                 let zh = z_high - pz;
                 let wl = vol * keep_low * kernel_w4(sqrt(d2 + zl * zl));

@@ -3,7 +3,7 @@
 // group 0 bindings 1 to 4, the picture's parameters at 5 and its pixels at 6.
 #import cells
 #import kernel
-#import flags
+#import neighbour
 
 // structs SliceParams and SlicePixel: declared in Rust (src/output/slices.rs), emitted by the
 // composer.
@@ -55,14 +55,13 @@ fn sample_at(x: vec3<f32>) -> SlicePixel {
         for (var s = 0u; s < segments; s = s + 1u) {
             let seg = cell_segment(c, s);
             for (var j = seg.a; j < seg.b; j = j + 1u) {
-                let inf = info[j];
-                if (has(inf, REMOVED)) {
+                let nb = neighbour_image(j, seg.offset, x);
+                if (!nb.live) {
                     continue;
                 }
-                let pj = pos[j];
-                let wk = kernel_w(length(x - (pj.xyz + seg.offset)));
+                let wk = kernel_w(nb.len);
                 if (wk > 0.0) {
-                    let vw = pj.w / vel[j].w * wk;
+                    let vw = nb.p.w / vel[j].w * wk;
                     occupancy = occupancy + vw;
                     sums = sums + vw * slice_fields[j];
                 }

@@ -4,4 +4,4 @@ pub mod gpu_types;
 pub mod solver;
 pub mod stages;
 
-pub use solver::{BatchEnd, FlowFault, FlowSolver};
+pub use solver::{BatchEnd, FlowFault, FlowInputs, FlowSolver};

@@ -19,6 +19,27 @@ use crate::sizes;
 use crate::state::{ParticleState, SimState};
 use std::rc::Rc;
 
+/// What a flow call reads of the rest of the simulation: the particles, their neighbour lists
+/// and the heat solver's materials, clock and shared resources.
+#[derive(Clone, Copy)]
+pub struct FlowInputs<'a> {
+    pub gpu: &'a Gpu,
+    pub st: &'a ParticleState,
+    pub nb: &'a Neighbours,
+    pub heat: &'a HeatSolver,
+}
+
+impl<'a> FlowInputs<'a> {
+    pub fn new(
+        gpu: &'a Gpu,
+        st: &'a ParticleState,
+        nb: &'a Neighbours,
+        heat: &'a HeatSolver,
+    ) -> Self {
+        FlowInputs { gpu, st, nb, heat }
+    }
+}
+
 /// Flag words (shaders/shared/flow.wgsl).
 use crate::shared_constants::flow_flags;
 const FLAG_PENDING: usize = flow_flags::PENDING as usize;
@@ -190,13 +211,8 @@ impl FlowSolver {
         }
     }
 
-    fn pool<'a>(
-        &'a self,
-        st: &'a ParticleState,
-        nb: &'a Neighbours,
-        heat: &'a HeatSolver,
-    ) -> Vec<(&'static str, Res<'a>)> {
-        let mut pool = heat.common_pool(st, nb);
+    fn pool<'a>(&'a self, inp: FlowInputs<'a>) -> Vec<(&'static str, Res<'a>)> {
+        let mut pool = inp.heat.common_pool(inp.st, inp.nb);
         pool.extend([
             ("flow", (&self.params_buf).into()),
             ("flow_flags", (&self.flags).into()),
@@ -216,13 +232,14 @@ impl FlowSolver {
         pool
     }
 
-    fn refresh(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours, heat: &HeatSolver) {
+    fn refresh(&mut self, inp: FlowInputs) {
+        let (gpu, nb) = (inp.gpu, inp.nb);
         if let Some(b) = &self.b {
             if !b.near.is_stale(&nb.list) {
                 return;
             }
         }
-        let pool = self.pool(st, nb, heat);
+        let pool = self.pool(inp);
         let one = |k: &Kernel| k.bind(gpu, &pool);
         let b = Bound {
             eos: [
@@ -243,30 +260,19 @@ impl FlowSolver {
     }
 
     /// Marks which particles move (from their enthalpies), at the start of a run.
-    pub fn init_phases(
-        &mut self,
-        gpu: &Gpu,
-        st: &ParticleState,
-        nb: &Neighbours,
-        heat: &HeatSolver,
-    ) {
-        self.refresh(gpu, st, nb, heat);
-        let mut rec = Recorder::new(gpu, None);
+    pub fn init_phases(&mut self, inp: FlowInputs) {
+        self.refresh(inp);
+        let mut rec = Recorder::new(inp.gpu, None);
         self.run_stages(&mut rec, &[Stage::Phase]);
         rec.submit();
-        self.phases_changed(gpu, st, nb, heat);
+        self.phases_changed(inp);
     }
 
     /// After a phase change (a heat step) or a rebuild: marks the solids next to the liquid
     /// and compacts the index lists the flow kernels run over.
-    pub fn phases_changed(
-        &mut self,
-        gpu: &Gpu,
-        st: &ParticleState,
-        nb: &Neighbours,
-        heat: &HeatSolver,
-    ) {
-        self.refresh(gpu, st, nb, heat);
+    pub fn phases_changed(&mut self, inp: FlowInputs) {
+        let gpu = inp.gpu;
+        self.refresh(inp);
         let mut rec = Recorder::new(gpu, None);
         self.run_stages(&mut rec, stages::COMPACTION);
         rec.copy_range(
@@ -290,10 +296,11 @@ impl FlowSolver {
         self.params.mobile = self.mobile;
         self.params.walls = self.walls;
         buffer::write(gpu, &self.params_buf, &[self.params]);
-        self.bind_subsets(gpu, st, nb, heat);
+        self.bind_subsets(inp);
     }
 
-    fn bind_subsets(&mut self, gpu: &Gpu, st: &ParticleState, nb: &Neighbours, heat: &HeatSolver) {
+    fn bind_subsets(&mut self, inp: FlowInputs) {
+        let (gpu, nb) = (inp.gpu, inp.nb);
         let chunked = nb.list.chunks.len() > 1;
         let mobile: Vec<u32> = if chunked {
             buffer::read(gpu, &self.mobile_idx, 0, self.mobile as u64)
@@ -312,7 +319,7 @@ impl FlowSolver {
                 Subset::Len(n)
             }
         }
-        let pool = self.pool(st, nb, heat);
+        let pool = self.pool(inp);
         let both = |t: &Twice, idx: &[u32], n: u32| {
             [
                 nb.list
@@ -335,19 +342,13 @@ impl FlowSolver {
 
     /// After a neighbour rebuild: positions are the new reference for the skin test; flags
     /// clear; the index lists are remade for the new particle order.
-    pub fn after_rebuild(
-        &mut self,
-        gpu: &Gpu,
-        st: &ParticleState,
-        nb: &Neighbours,
-        heat: &HeatSolver,
-    ) {
-        self.refresh(gpu, st, nb, heat);
-        let mut rec = Recorder::new(gpu, None);
-        rec.copy(&st.pos, &self.pos_build, self.n as u64 * 16);
+    pub fn after_rebuild(&mut self, inp: FlowInputs) {
+        self.refresh(inp);
+        let mut rec = Recorder::new(inp.gpu, None);
+        rec.copy(&inp.st.pos, &self.pos_build, self.n as u64 * 16);
         rec.clear(&self.flags);
         rec.submit();
-        self.phases_changed(gpu, st, nb, heat);
+        self.phases_changed(inp);
     }
 
     /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
@@ -406,20 +407,17 @@ impl FlowSolver {
 
     /// Runs flow steps until the clock reaches `target` (s) or the lists need a rebuild, at most
     /// `max_steps`. Returns why it stopped and the clock state; a fault is an error of the run.
-    #[allow(clippy::too_many_arguments)]
     pub fn run(
         &mut self,
-        gpu: &Gpu,
-        st: &ParticleState,
-        nb: &Neighbours,
-        heat: &HeatSolver,
+        inp: FlowInputs,
         target: f64,
         max_steps: u32,
         timer: Option<&Timer>,
     ) -> Result<(BatchEnd, SimState), FlowFault> {
-        self.refresh(gpu, st, nb, heat);
+        let (gpu, heat) = (inp.gpu, inp.heat);
+        self.refresh(inp);
         if self.sb.is_none() {
-            self.bind_subsets(gpu, st, nb, heat);
+            self.bind_subsets(inp);
         }
         gpu.queue.write_buffer(
             &heat.sim,
@@ -460,7 +458,7 @@ impl FlowSolver {
         };
         // Particles that left the domain leave the index lists (a rebuild remakes them anyway).
         if self.outflows > 0 && end != BatchEnd::Rebuild {
-            self.phases_changed(gpu, st, nb, heat);
+            self.phases_changed(inp);
         }
         Ok((end, sim))
     }

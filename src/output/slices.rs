@@ -118,6 +118,15 @@ pub enum View {
     SurfaceFromAbove,
 }
 
+/// A grid of samples: `plane` in w x h pixels, showing `view`.
+#[derive(Debug, Clone)]
+pub struct Raster {
+    pub plane: Plane,
+    pub view: View,
+    pub w: u32,
+    pub h: u32,
+}
+
 /// Samples fields on planes; bound to the particle arrays of one simulation.
 pub struct Sampler {
     fields_kernel: Rc<Kernel>,
@@ -153,37 +162,41 @@ impl Sampler {
     /// The surface view marches every column down through the cells, so its columns are no
     /// closer than a quarter of the spacing `dx`; the pixels between them are interpolated
     /// (bilinear in the occupancy, the fields from the corners inside the material).
-    #[allow(clippy::too_many_arguments)]
     pub fn sample(
         &mut self,
         gpu: &Gpu,
         pool: &[(&str, Res)],
         particles: u64,
-        plane: &Plane,
-        view: View,
-        (w, h): (u32, u32),
+        raster: &Raster,
         dx: f64,
     ) -> Vec<SlicePixel> {
+        let Raster { plane, view, w, h } = raster;
+        let (view, w, h) = (*view, *w, *h);
         let pixel = plane.width() / w as f64;
         let f = match view {
             View::Plane => 1,
             View::SurfaceFromAbove => ((dx / 4.0 / pixel).floor() as u32).max(1),
         };
         if f == 1 {
-            return self.sample_grid(gpu, pool, particles, plane, view, w, h);
+            return self.sample_grid(gpu, pool, particles, raster);
         }
         // Coarse sample (a, b) sits on the centre of fine pixel (a f, b f); one more row and
         // column than needed so that every fine pixel has four corners.
         let (wc, hc) = ((w - 1) / f + 2, (h - 1) / f + 2);
-        let mut coarse = plane.clone();
+        let mut coarse = Raster {
+            plane: plane.clone(),
+            view,
+            w: wc,
+            h: hc,
+        };
         let (fu, fv) = (f as f64 / w as f64, f as f64 / h as f64);
         for a in 0..3 {
-            coarse.origin[a] +=
+            coarse.plane.origin[a] +=
                 (0.5 - 0.5 * f as f64) * (plane.u[a] / w as f64 + plane.v[a] / h as f64);
-            coarse.u[a] = plane.u[a] * fu * wc as f64;
-            coarse.v[a] = plane.v[a] * fv * hc as f64;
+            coarse.plane.u[a] = plane.u[a] * fu * wc as f64;
+            coarse.plane.v[a] = plane.v[a] * fv * hc as f64;
         }
-        let px = self.sample_grid(gpu, pool, particles, &coarse, view, wc, hc);
+        let px = self.sample_grid(gpu, pool, particles, &coarse);
         let mut out = Vec::with_capacity((w * h) as usize);
         for j in 0..h {
             for i in 0..w {
@@ -199,17 +212,15 @@ impl Sampler {
         out
     }
 
-    #[allow(clippy::too_many_arguments)]
     fn sample_grid(
         &mut self,
         gpu: &Gpu,
         pool: &[(&str, Res)],
         particles: u64,
-        plane: &Plane,
-        view: View,
-        w: u32,
-        h: u32,
+        raster: &Raster,
     ) -> Vec<SlicePixel> {
+        let Raster { plane, view, w, h } = raster;
+        let (view, w, h) = (*view, *w, *h);
         let count = (w * h) as u64;
         let bytes = std::mem::size_of::<SlicePixel>() as u64;
         // More pixels than one binding holds: the grid in bands of whole rows (the shader

@@ -142,7 +142,12 @@ impl Simulation {
             // Moved particles: sort and list them afresh (the one step where a resumed flow run
             // differs from an uninterrupted one: the sum order of the next steps).
             self.nb.rebuild(gpu, None);
-            flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
+            flow.after_rebuild(crate::flow::FlowInputs::new(
+                gpu,
+                &self.state,
+                &self.nb,
+                &self.heat,
+            ));
         }
         Ok(())
     }

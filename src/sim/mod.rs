@@ -13,7 +13,7 @@ pub mod summary;
 
 use crate::case::Case;
 use crate::error::{Error, Result};
-use crate::flow::{BatchEnd, FlowFault, FlowSolver};
+use crate::flow::{BatchEnd, FlowFault, FlowInputs, FlowSolver};
 use crate::gpu::{buffer, Gpu, Kernel, Recorder, Timer};
 use crate::heat::{HeatSolver, StepControl, StepStats};
 use crate::neighbours::{Grid, Neighbours};
@@ -102,8 +102,9 @@ impl Simulation {
         }
         let flow = flows.then(|| {
             let mut f = FlowSolver::new(gpu, &case, n);
-            f.init_phases(gpu, &state, &nb, &heat);
-            f.after_rebuild(gpu, &state, &nb, &heat);
+            let inp = FlowInputs::new(gpu, &state, &nb, &heat);
+            f.init_phases(inp);
+            f.after_rebuild(inp);
             f
         });
         let mut probes = Probes::new(gpu, &case);
@@ -199,7 +200,7 @@ impl Simulation {
     }
 
     /// Steps until `t_end`, landing on it exactly; `each` is called after every heat step (or
-    /// batch of flow steps). Returns early after SIGINT or SIGTERM.
+    /// batch of flow steps up to a heat step). Returns early after SIGINT or SIGTERM.
     pub fn advance_to(
         &mut self,
         gpu: &Gpu,
@@ -207,16 +208,18 @@ impl Simulation {
         timer: Option<&Timer>,
         each: &mut dyn FnMut(&Simulation),
     ) -> Result<()> {
-        if self.flow.is_some() {
-            return self.advance_flow(gpu, t_end, timer, each);
-        }
-        while self.counters.time < t_end * (1.0 - 1e-12) - 1e-15 {
-            let dt = self.heat_dt();
-            let left = t_end - self.counters.time;
-            // Split what is left evenly rather than leave a sliver of a step.
-            let k = (left / dt * (1.0 - 1e-9)).ceil().max(1.0);
-            self.inject_due(gpu);
-            self.step(gpu, left / k, timer)?;
+        // Flow batches stop at the clock's target in f32 on the GPU; heat steps land on it.
+        let flows = self.flow.is_some();
+        let reached = |t: f64| match flows {
+            true => t >= t_end * (1.0 - 1e-9),
+            false => t >= t_end * (1.0 - 1e-12) - 1e-15,
+        };
+        while !reached(self.counters.time) {
+            if flows {
+                self.flow_interval(gpu, t_end, timer)?;
+            } else {
+                self.heat_interval(gpu, t_end, timer)?;
+            }
             each(self);
             if interrupt::received().is_some() {
                 break;
@@ -225,90 +228,82 @@ impl Simulation {
         Ok(())
     }
 
-    /// Flow steps (with heat steps every heat step's worth of flow time, when conduction is on)
-    /// until `t_end`.
-    fn advance_flow(
-        &mut self,
-        gpu: &Gpu,
-        t_end: f64,
-        timer: Option<&Timer>,
-        each: &mut dyn FnMut(&Simulation),
-    ) -> Result<()> {
+    /// One heat step towards `t_end`: what is left split evenly rather than leave a sliver of
+    /// a step.
+    fn heat_interval(&mut self, gpu: &Gpu, t_end: f64, timer: Option<&Timer>) -> Result<()> {
+        let dt = self.heat_dt();
+        let left = t_end - self.counters.time;
+        let k = (left / dt * (1.0 - 1e-9)).ceil().max(1.0);
+        self.inject_due(gpu);
+        self.step(gpu, left / k, timer)?;
+        Ok(())
+    }
+
+    /// Flow steps up to the next heat step (a heat step's worth of flow time, or `heat_every`
+    /// flow steps) or `t_end`, then the heat step when conduction is on.
+    fn flow_interval(&mut self, gpu: &Gpu, t_end: f64, timer: Option<&Timer>) -> Result<()> {
         let conduction = self.case.spec.physics.conduction;
         let every = self.case.spec.flow.heat_every.unwrap_or(u32::MAX);
-        while self.counters.time < t_end * (1.0 - 1e-9) {
-            let target = if conduction {
-                t_end.min(self.counters.last_heat + self.heat_dt())
-            } else {
-                t_end
-            };
-            let mut since_heat = 0u32;
-            self.inject_due(gpu);
-            loop {
-                let flow = self.flow.as_mut().unwrap();
-                let max_steps = every.saturating_sub(since_heat).max(1);
-                let (end, st) = flow
-                    .run(
-                        gpu,
-                        &self.state,
-                        &self.nb,
-                        &self.heat,
-                        target,
-                        max_steps,
-                        timer,
-                    )
-                    .map_err(|f| self.fault(gpu, f))?;
-                gpu.check()?;
-                let floor = fault::FLOW_DT_FLOOR * crate::estimate::flow_dt(&self.case);
-                // dt_allowed is 0 until a batch has taken a step.
-                let stepped = st.flow_steps as u64 > self.counters.flow_steps;
-                if stepped && st.dt_allowed > 0.0 && (st.dt_allowed as f64) < floor {
-                    let kind = fault::Kind::StepFloor {
-                        what: "flow",
-                        dt: st.dt_allowed as f64,
-                        floor,
-                    };
-                    return Err(self.fault_error(gpu, kind, None));
-                }
-                since_heat += (st.flow_steps as u64 - self.counters.flow_steps) as u32;
-                self.counters.flow_steps = st.flow_steps as u64;
-                self.counters.steps = self.counters.flow_steps;
-                self.counters.last_dt = st.dt_allowed as f64;
-                self.counters.time = if end == BatchEnd::Target {
-                    target
-                } else {
-                    st.time as f64
+        let target = if conduction {
+            t_end.min(self.counters.last_heat + self.heat_dt())
+        } else {
+            t_end
+        };
+        let mut since_heat = 0u32;
+        self.inject_due(gpu);
+        loop {
+            let flow = self.flow.as_mut().unwrap();
+            let max_steps = every.saturating_sub(since_heat).max(1);
+            let inp = FlowInputs::new(gpu, &self.state, &self.nb, &self.heat);
+            let (end, st) = flow
+                .run(inp, target, max_steps, timer)
+                .map_err(|f| self.fault(gpu, f))?;
+            gpu.check()?;
+            let floor = fault::FLOW_DT_FLOOR * crate::estimate::flow_dt(&self.case);
+            // dt_allowed is 0 until a batch has taken a step.
+            let stepped = st.flow_steps as u64 > self.counters.flow_steps;
+            if stepped && st.dt_allowed > 0.0 && (st.dt_allowed as f64) < floor {
+                let kind = fault::Kind::StepFloor {
+                    what: "flow",
+                    dt: st.dt_allowed as f64,
+                    floor,
                 };
-                if end == BatchEnd::Rebuild {
-                    self.nb.rebuild(gpu, timer);
-                    self.counters.rebuilds += 1;
-                    let flow = self.flow.as_mut().unwrap();
-                    flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
-                    self.heat_geometry = Geometry::Stale;
-                } else if self.flow.as_ref().unwrap().outflows > 0 {
-                    // Particles left the domain (the flow solver's lists dropped them): a hole
-                    // in the heat geometry, as evaporation leaves.
-                    self.heat_geometry = Geometry::Stale;
-                } else if self.heat_geometry == Geometry::Current {
-                    self.heat_geometry = Geometry::MeltMoved;
-                }
-                if end == BatchEnd::Target || since_heat >= every {
-                    break;
-                }
+                return Err(self.fault_error(gpu, kind, None));
             }
-            if conduction {
-                self.heat_step(gpu, timer)?;
-                self.counters.last_heat = self.counters.time;
-                // Melting and freezing change which solids border the liquid.
+            since_heat += (st.flow_steps as u64 - self.counters.flow_steps) as u32;
+            self.counters.flow_steps = st.flow_steps as u64;
+            self.counters.steps = self.counters.flow_steps;
+            self.counters.last_dt = st.dt_allowed as f64;
+            self.counters.time = if end == BatchEnd::Target {
+                target
+            } else {
+                st.time as f64
+            };
+            if end == BatchEnd::Rebuild {
+                self.nb.rebuild(gpu, timer);
+                self.counters.rebuilds += 1;
                 let flow = self.flow.as_mut().unwrap();
-                flow.phases_changed(gpu, &self.state, &self.nb, &self.heat);
+                flow.after_rebuild(FlowInputs::new(gpu, &self.state, &self.nb, &self.heat));
+                self.heat_geometry = Geometry::Stale;
+            } else if self.flow.as_ref().unwrap().outflows > 0 {
+                // Particles left the domain (the flow solver's lists dropped them): a hole
+                // in the heat geometry, as evaporation leaves.
+                self.heat_geometry = Geometry::Stale;
+            } else if self.heat_geometry == Geometry::Current {
+                self.heat_geometry = Geometry::MeltMoved;
             }
-            self.sample_probes(gpu);
-            each(self);
-            if interrupt::received().is_some() {
+            if end == BatchEnd::Target || since_heat >= every {
                 break;
             }
         }
+        if conduction {
+            self.heat_step(gpu, timer)?;
+            self.counters.last_heat = self.counters.time;
+            // Melting and freezing change which solids border the liquid.
+            let flow = self.flow.as_mut().unwrap();
+            flow.phases_changed(FlowInputs::new(gpu, &self.state, &self.nb, &self.heat));
+        }
+        self.sample_probes(gpu);
         Ok(())
     }
 
@@ -327,7 +322,12 @@ impl Simulation {
                 .ok_or_else(|| Error::Other("no flow".into()))?;
             let left = (goal - self.counters.flow_steps) as u32;
             let (end, st) = flow
-                .run(gpu, &self.state, &self.nb, &self.heat, 1e9, left, timer)
+                .run(
+                    FlowInputs::new(gpu, &self.state, &self.nb, &self.heat),
+                    1e9,
+                    left,
+                    timer,
+                )
                 .map_err(|f| self.fault(gpu, f))?;
             self.counters.flow_steps = st.flow_steps as u64;
             self.counters.time = st.time as f64;
@@ -335,7 +335,7 @@ impl Simulation {
                 self.nb.rebuild(gpu, timer);
                 self.counters.rebuilds += 1;
                 let flow = self.flow.as_mut().unwrap();
-                flow.after_rebuild(gpu, &self.state, &self.nb, &self.heat);
+                flow.after_rebuild(FlowInputs::new(gpu, &self.state, &self.nb, &self.heat));
             }
         }
         Ok(())
@@ -381,7 +381,13 @@ impl Simulation {
         let pool = self.heat.common_pool(&self.state, &self.nb);
         let n = self.state.n as u64;
         let dx = self.case.dx();
-        self.sampler.sample(gpu, &pool, n, plane, view, (w, h), dx)
+        let raster = crate::output::slices::Raster {
+            plane: plane.clone(),
+            view,
+            w,
+            h,
+        };
+        self.sampler.sample(gpu, &pool, n, &raster, dx)
     }
 
     /// The beam's share of every particle at the last heat step (kg of its cell inside the

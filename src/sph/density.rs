@@ -9,18 +9,23 @@ pub struct DensitySum {
     bindings: PairBindings,
     pos: wgpu::Buffer,
     density: wgpu::Buffer,
+    /// flag words, all clear: a plain particle set, none removed
+    info: wgpu::Buffer,
 }
 
 impl DensitySum {
     /// `pos.w` holds masses; results go to `density`.
     pub fn new(gpu: &Gpu, nb: &Neighbours, pos: &wgpu::Buffer, density: &wgpu::Buffer) -> Self {
         let kernel = gpu.kernel("density_list", &[]);
-        let bindings = Self::bind(gpu, &kernel, nb, pos, density);
+        let info =
+            crate::gpu::buffer::storage_zeroed(gpu, "info", nb.params.particles.max(1) as u64 * 4);
+        let bindings = Self::bind(gpu, &kernel, nb, [pos, density, &info]);
         DensitySum {
             kernel,
             bindings,
             pos: pos.clone(),
             density: density.clone(),
+            info,
         }
     }
 
@@ -28,8 +33,7 @@ impl DensitySum {
         gpu: &Gpu,
         k: &Kernel,
         nb: &Neighbours,
-        pos: &wgpu::Buffer,
-        density: &wgpu::Buffer,
+        [pos, density, info]: [&wgpu::Buffer; 3],
     ) -> PairBindings {
         nb.list.bind_pairs(
             gpu,
@@ -39,6 +43,7 @@ impl DensitySum {
                 ("pos", pos.into()),
                 ("nbr_offset", (&nb.list.offsets).into()),
                 ("density", density.into()),
+                ("info", info.into()),
             ],
         )
     }
@@ -46,7 +51,8 @@ impl DensitySum {
     /// Records one density pass; rebinds first if the list was reallocated or re-chunked.
     pub fn record(&mut self, gpu: &Gpu, nb: &Neighbours, rec: &mut Recorder) {
         if self.bindings.is_stale(&nb.list) {
-            self.bindings = Self::bind(gpu, &self.kernel, nb, &self.pos, &self.density);
+            let bufs = [&self.pos, &self.density, &self.info];
+            self.bindings = Self::bind(gpu, &self.kernel, nb, bufs);
         }
         self.bindings.record(rec, &self.kernel);
     }
