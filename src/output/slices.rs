@@ -159,9 +159,11 @@ impl Sampler {
     }
 
     /// Samples `plane` on a w x h grid, row 0 at v = 0, from the `particles` in the pool.
-    /// The surface view marches every column down through the cells, so its columns are no
-    /// closer than a quarter of the spacing `dx`; the pixels between them are interpolated
-    /// (bilinear in the occupancy, the fields from the corners inside the material).
+    /// Every sample scans the particles of 27 cells (the surface view marches a column down
+    /// through them), and the fields vary over the kernel's width, 1.3 dx and more: so samples
+    /// are no closer than a quarter of the spacing `dx`, and the pixels between them are
+    /// interpolated (bilinear in the occupancy, the fields from the corners inside the
+    /// material).
     pub fn sample(
         &mut self,
         gpu: &Gpu,
@@ -173,10 +175,7 @@ impl Sampler {
         let Raster { plane, view, w, h } = raster;
         let (view, w, h) = (*view, *w, *h);
         let pixel = plane.width() / w as f64;
-        let f = match view {
-            View::Plane => 1,
-            View::SurfaceFromAbove => ((dx / 4.0 / pixel).floor() as u32).max(1),
-        };
+        let f = ((dx / 4.0 / pixel).floor() as u32).max(1);
         if f == 1 {
             return self.sample_grid(gpu, pool, particles, raster);
         }
