@@ -114,7 +114,9 @@ pub struct HeatSolver {
     solver_staging: Staging,
     partial_staging: Staging,
     sim_staging: Staging,
-    last_iterations: u32,
+    /// iterations of the last solve of a step's first pass, and of a later pass: the first
+    /// batch of the next solve of its kind (a later pass needs far fewer)
+    last_iterations: [u32; 2],
 }
 
 impl HeatSolver {
@@ -179,7 +181,7 @@ impl HeatSolver {
             solver_staging: Staging::new(gpu, std::mem::size_of::<Solver>() as u64),
             partial_staging: Staging::new(gpu, n_partials as u64 * 16),
             sim_staging: Staging::new(gpu, std::mem::size_of::<SimState>() as u64),
-            last_iterations: BATCH,
+            last_iterations: [BATCH; 2],
         }
     }
 
@@ -333,7 +335,8 @@ impl HeatSolver {
             stages::SOLVE_START_LATER
         };
         self.run(&mut rec, start);
-        let mut batch = (self.last_iterations + 2).clamp(2, self.max_iterations.max(1));
+        let kind = (!first) as usize;
+        let mut batch = (self.last_iterations[kind] + 2).clamp(2, self.max_iterations.max(1));
         let mut recorded = 0;
         loop {
             for _ in 0..batch {
@@ -353,7 +356,7 @@ impl HeatSolver {
                 0.0
             };
             if s.done != 0 || recorded >= self.max_iterations {
-                self.last_iterations = s.iter;
+                self.last_iterations[kind] = s.iter;
                 return (s.iter, residual, s.rr <= self.tolerance2 * s.rr0);
             }
             batch = BATCH.min(self.max_iterations - recorded);
@@ -361,12 +364,13 @@ impl HeatSolver {
         }
     }
 
-    /// Iterations of the last solve: the first batch of the next (a checkpoint keeps it).
+    /// Iterations of the last first-pass solve: the first batch of the next (a checkpoint keeps
+    /// it; the batch sizes change no answer, only how often the solver state is read back).
     pub fn last_iterations(&self) -> u32 {
-        self.last_iterations
+        self.last_iterations[0]
     }
     pub fn set_last_iterations(&mut self, n: u32) {
-        self.last_iterations = n;
+        self.last_iterations = [n; 2];
     }
 
     /// The residual of the last linear solve, per particle slot.
