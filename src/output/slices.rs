@@ -172,8 +172,12 @@ impl Sampler {
         raster: &Raster,
         dx: f64,
     ) -> Vec<SlicePixel> {
-        let Raster { plane, view, w, h } = raster;
-        let (view, w, h) = (*view, *w, *h);
+        let &Raster {
+            ref plane,
+            view,
+            w,
+            h,
+        } = raster;
         let pixel = plane.width() / w as f64;
         let f = ((dx / 4.0 / pixel).floor() as u32).max(1);
         if f == 1 {
@@ -218,8 +222,12 @@ impl Sampler {
         particles: u64,
         raster: &Raster,
     ) -> Vec<SlicePixel> {
-        let Raster { plane, view, w, h } = raster;
-        let (view, w, h) = (*view, *w, *h);
+        let &Raster {
+            ref plane,
+            view,
+            w,
+            h,
+        } = raster;
         let count = (w * h) as u64;
         let bytes = std::mem::size_of::<SlicePixel>() as u64;
         // More pixels than one binding holds: the grid in bands of whole rows (the shader

@@ -210,9 +210,12 @@ impl Simulation {
     ) -> Result<()> {
         // Flow batches stop at the clock's target in f32 on the GPU; heat steps land on it.
         let flows = self.flow.is_some();
-        let reached = |t: f64| match flows {
-            true => t >= t_end * (1.0 - 1e-9),
-            false => t >= t_end * (1.0 - 1e-12) - 1e-15,
+        let reached = |t: f64| {
+            if flows {
+                t >= t_end * (1.0 - 1e-9)
+            } else {
+                t >= t_end * (1.0 - 1e-12) - 1e-15
+            }
         };
         while !reached(self.counters.time) {
             if flows {
