@@ -1,8 +1,9 @@
 // The linear system of one nonlinear pass of the implicit heat step, for the temperature
 // change x over the step (backward Euler on the enthalpy form, eq. 5 of the seed):
 //   (m_i c_i + sum_j G_ij) x_i - sum_j G_ij x_j = b_i,
-//   b_i = -m_i (H_i - H_i^n) + dt Q_i + sum_j G_ij (T_j - T_i),
-// with G_ij = dt chi_ij geo_ij (geo from heat_geometry.wgsl; chi_ij the seed's modified
+//   b_i = -m_i (H_i - H_i^n) + dt Q_i + gamma m_i c_prev_i + sum_j G_ij (T_j - T_i),
+// with G_ij = beta dt chi_ij geo_ij (beta, gamma: time_weights in heat.wgsl; 1, 0 for backward
+// Euler) (geo from heat_geometry.wgsl; chi_ij the seed's modified
 // harmonic mean of conductivities). The matrix is symmetric and each pair's fluxes are
 // opposite, so energy is conserved. A fixed-temperature neighbour moves to the right-hand side.
 // system[i] = (diagonal, b_i, sum over fixed neighbours of G, of G T_b); coef[k] = G of entry k
@@ -30,7 +31,8 @@ fn per_particle(i: u32) {
         system[i] = vec4<f32>(1.0, 0.0, 0.0, 0.0);
         return;
     }
-    let dt = sim.dt_heat;
+    let weights = time_weights(sim.dt_heat, sim.dt_history);
+    let dt = weights.x * sim.dt_heat;
     let ti = thermal[i];
     let mi = materials[material_of(inf)];
     let mass = pos[i].w;
@@ -68,7 +70,7 @@ fn per_particle(i: u32) {
         q = sim.beam_power * beam_share[i] / sim.beam_mass;
     }
     let h = enthalpy[i];
-    let rhs = -mass * (h.x - h.y) + dt * q + flux;
+    let rhs = -mass * (h.x - h.y) + sim.dt_heat * q + history_term(i, weights.y, mass) + flux;
     // The particle's own terms, before any neighbour's: where a non-finite value starts. (The
     // solve spreads it to every particle within a step.)
     if (!finite(h.x) || !finite(h.y) || !finite(q) || !finite(mass * ti.y)) {

@@ -55,12 +55,18 @@ fn main(@builtin(local_invocation_id) lid: vec3<u32>) {
         sim.absorbed = kahan_add(sim.absorbed, power * absorbed * dt);
         sim.transmitted = kahan_add(sim.transmitted, power * (1.0 - absorbed) * dt);
     } else if (MODE == LEDGER_BOUNDARY) {
-        sim.boundary = kahan_add(sim.boundary, s.x);
+        // with BDF2 also the share of the last step's exchange the history carries (y)
+        sim.boundary = kahan_add(sim.boundary, s.x + s.y);
     } else { // LEDGER_AFTER_STEP
         sim.evaporated = kahan_add(sim.evaporated, s.x);
         sim.evaporated_mass = kahan_add(sim.evaporated_mass, s.y);
         sim.removed = sim.removed + u32(round(s.z));
+        sim.dt_heat_prev2 = sim.dt_heat_prev;
         sim.dt_heat_prev = dt;
+        sim.dt_history = dt;
+        if (s.z > 0.0) {
+            sim.dt_history = 0.0;
+        }
         sim.max_temperature = s.w;
         sim.peak_temperature = max(sim.peak_temperature, s.w);
         if (heat.owns_clock == 1u) {

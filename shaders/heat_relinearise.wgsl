@@ -2,7 +2,8 @@
 // first): the pairs' conductances G_ij stay those of the step's start (chi at T^n: conductivity
 // lagged, as in semi-implicit enthalpy schemes), and only what the enthalpy's linearisation
 // changes is rebuilt from the state after the last pass:
-//   diagonal m_i c_i + sum_j G_ij,  b_i = -m_i (H_i - H_i^n) + dt Q_i + sum_j G_ij (T_j - T_i).
+//   diagonal m_i c_i + sum_j G_ij,
+//   b_i = -m_i (H_i - H_i^n) + dt Q_i + gamma m_i c_prev_i + sum_j G_ij (T_j - T_i).
 // One load of coef, of the list and of T_j per pair (the first pass also evaluates chi_ij and
 // reads the geometry): a pass costs about a matrix-vector product instead of six.
 // Fixed neighbours keep their sums in system.z and .w (coef is 0 for them and for removed ones).
@@ -42,6 +43,7 @@ fn per_particle(i: u32) {
     }
     let mass = pos[i].w;
     let h = enthalpy[i];
-    let rhs = -mass * (h.x - h.y) + sim.dt_heat * q + flux;
+    let gamma = time_weights(sim.dt_heat, sim.dt_history).y;
+    let rhs = -mass * (h.x - h.y) + sim.dt_heat * q + history_term(i, gamma, mass) + flux;
     system[i] = vec4<f32>(mass * ti.y + g_sum, rhs, s.z, s.w);
 }

@@ -59,7 +59,7 @@ pub const PEAK: Array = array("peak", 4, Always);
 pub const EXCHANGE: Array = array("exchange", 8, Always);
 pub const ID: Array = array("id", 4, Always);
 pub const RHO_REF: Array = array("rho_ref", 4, Always);
-pub const DH_PREV: Array = array("dh_prev", 4, Always);
+pub const DH_PREV: Array = array("dh_prev", 8, Always);
 pub const CORR: Array = array("corr", 16, Always);
 pub const CORR_CROSS: Array = array("corr cross", 8, Always);
 // The heat solver (heat/solver.rs).

@@ -42,3 +42,17 @@ fn beam_axis_at(t: f32, dt: f32) -> f32 {
     let f = beam_on_fraction(t, dt);
     return heat.beam_start.x + heat.beam_speed * (t + 0.5 * f * dt);
 }
+
+// The time scheme's weights (beta, gamma) for the step dt after one of dt_prev (0: none, or no
+// usable history: SimState.dt_history):
+//   H^{n+1} - H^n = deposit + beta dt C(T^{n+1}) + gamma c_prev,
+// C the conduction rate and c_prev the last step's conducted change (dh_prev.x). Backward
+// Euler is (1, 0); variable-step BDF2, with w = dt / dt_prev, ((1 + w) / (1 + 2w), w^2 / (1 + 2w))
+// (its first step, without a history, is backward Euler). The conductances carry beta dt.
+fn time_weights(dt: f32, dt_prev: f32) -> vec2<f32> {
+    if (heat.bdf2 == 0u || dt_prev <= 0.0) {
+        return vec2<f32>(1.0, 0.0);
+    }
+    let w = dt / dt_prev;
+    return vec2<f32>((1.0 + w) / (1.0 + 2.0 * w), w * w / (1.0 + 2.0 * w));
+}

@@ -1,6 +1,8 @@
 // What the two kernels that build a heat pass's linear system (heat_coefficients.wgsl for the
 // first pass, heat_relinearise.wgsl for later ones) read, and the system they write:
 // system[i] = (diagonal, right-hand side, and the fixed neighbours' sums in z and w).
+// With BDF2 (time_weights in heat.wgsl) the conductances carry beta dt and the right-hand side
+// the history gamma m c_prev; the deposit enters whole either way.
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
@@ -10,4 +12,14 @@
 @group(0) @binding(8) var<storage, read> sim: SimState;
 @group(0) @binding(9) var<storage, read_write> system: array<vec4<f32>>;
 @group(0) @binding(10) var<storage, read> beam_share: array<f32>;
+@group(0) @binding(12) var<storage, read> dh_prev: array<vec2<f32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
+
+// The BDF2 history's share of particle i's right-hand side, gamma m_i c_prev_i (J); 0 under
+// backward Euler, where dh_prev is not read.
+fn history_term(i: u32, gamma: f32, mass: f32) -> f32 {
+    if (gamma == 0.0) {
+        return 0.0;
+    }
+    return gamma * mass * dh_prev[i].x;
+}

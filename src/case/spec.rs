@@ -255,6 +255,17 @@ pub enum HeatSolver {
     Jacobi,
 }
 
+/// How a heat step advances in time.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TimeScheme {
+    /// backward Euler: first order, every step on its own
+    BackwardEuler,
+    /// the two-step backward differentiation formula (variable step): second order, the last
+    /// step's conducted change carried into the next
+    Bdf2,
+}
+
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Numerics {
@@ -284,6 +295,9 @@ pub struct Numerics {
     /// enthalpy change it makes); the heat step follows it unless `heat_dt` fixes the step
     #[serde(default = "default_time_error")]
     pub time_error: f64,
+    /// the heat step's time scheme: "backward_euler" (default) or "bdf2"
+    #[serde(default = "default_time_scheme")]
+    pub time_scheme: TimeScheme,
     /// heat step limit as a multiple of dx^2 / (largest diffusivity)
     #[serde(default = "default_diffusion_number")]
     pub diffusion_number: f64,
@@ -293,6 +307,9 @@ pub struct Numerics {
     /// nonlinear (Picard) passes per heat step, at most
     #[serde(default = "default_passes")]
     pub nonlinear_passes: u32,
+    /// passes stop once T(H) and the solved temperature agree to this (K)
+    #[serde(default = "default_pass_tolerance")]
+    pub pass_tolerance: f64,
 }
 
 fn default_h_over_dx() -> f64 {
@@ -316,7 +333,13 @@ fn default_diffusion_number() -> f64 {
 fn default_beam_step_fraction() -> f64 {
     0.25
 }
+fn default_time_scheme() -> TimeScheme {
+    TimeScheme::BackwardEuler
+}
 fn default_time_error() -> f64 {
+    0.01
+}
+fn default_pass_tolerance() -> f64 {
     0.01
 }
 fn default_passes() -> u32 {

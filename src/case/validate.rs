@@ -119,6 +119,7 @@ fn check_numerics(c: &mut Checker, n: &spec::Numerics) -> bool {
     if n.nonlinear_passes == 0 {
         c.fail("numerics.nonlinear_passes", "must be >= 1, got 0");
     }
+    c.positive("numerics.pass_tolerance", n.pass_tolerance);
 
     dx_ok
 }

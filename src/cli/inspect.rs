@@ -1,5 +1,6 @@
 //! `ebweld info` and `ebweld check`: what the machine offers and what a case will cost.
 
+use ebweld::case::spec::TimeScheme;
 use ebweld::{case, estimate, gpu::Gpu, Error};
 
 pub fn info(json: bool) -> Result<(), Error> {
@@ -88,8 +89,12 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             Some(_) => println!("  heat step: {dt:.4e} s (heat_dt), {steps} steps to {end} s"),
             None => println!(
                 "  heat step: at most {dt:.4e} s (stability and beam travel), so at least {steps} \
-                 steps to {end} s; within that, time_error = {} chooses each step",
-                c.spec.numerics.time_error
+                 steps to {end} s; within that, time_error = {} chooses each step ({})",
+                c.spec.numerics.time_error,
+                match c.spec.numerics.time_scheme {
+                    TimeScheme::BackwardEuler => "backward Euler",
+                    TimeScheme::Bdf2 => "BDF2",
+                }
             ),
         }
     }

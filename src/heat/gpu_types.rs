@@ -108,7 +108,8 @@ crate::shared_struct! {
         pub vapour_gas: u32,
         pub owns_clock: u32,
         pub void_transmits: u32,
-        pub _pad: u32,
+        /// 1: the step is BDF2 (numerics.time_scheme), 0: backward Euler
+        pub bdf2: u32,
     }
 }
 

@@ -10,9 +10,6 @@ pub mod step_control;
 pub use solver::HeatSolver;
 pub use step_control::StepControl;
 
-/// Passes stop when T(H) and the solved temperature agree to this (K).
-pub const PASS_TOLERANCE_K: f32 = 0.01;
-
 /// What one heat step reports.
 #[derive(Debug, Clone, Copy, Default, serde::Serialize, serde::Deserialize)]
 pub struct StepStats {

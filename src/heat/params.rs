@@ -1,7 +1,7 @@
 //! The heat solver's uniform parameters and body boxes, built from the case.
 
 use super::gpu_types::{BodyBox, HeatParams};
-use crate::case::{spec::BeamVoid, spec::Vapour, Case};
+use crate::case::{spec::BeamVoid, spec::TimeScheme, spec::Vapour, Case};
 
 /// The heat parameters of a case (positions relative to the domain minimum).
 pub fn heat_params(case: &Case, owns_clock: bool) -> HeatParams {
@@ -13,6 +13,7 @@ pub fn heat_params(case: &Case, owns_clock: bool) -> HeatParams {
         vapour_gas: (case.spec.physics.vapour == Vapour::Gas) as u32,
         owns_clock: owns_clock as u32,
         void_transmits: case.beam().is_some_and(|b| b.void == BeamVoid::Transmit) as u32,
+        bdf2: (n.time_scheme == TimeScheme::Bdf2) as u32,
         beam_stop_x: f32::MAX,
         beam_stop_time: f32::MAX,
         ..Default::default()

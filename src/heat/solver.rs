@@ -5,7 +5,7 @@
 //! solves (m c + dt L) x = b for the temperature change x, then sets H += c x, so the energy
 //! a pass moves is exactly what the symmetric system moved: energy is conserved whatever the
 //! number of passes, and a step may cross a whole latent plateau. Passes repeat until T(H)
-//! agrees with the solved temperature to `PASS_TOLERANCE_K`. The pairs' conductivities are
+//! agrees with the solved temperature to `numerics.pass_tolerance`. The pairs' conductivities are
 //! evaluated once a step, at its start (heat_coefficients.wgsl); later passes keep them and
 //! rebuild only the capacities and the right-hand side (heat_relinearise.wgsl), a sixth of the
 //! first pass's cost.
@@ -13,7 +13,7 @@
 use super::gpu_types::{self, Solver};
 use super::params::{body_boxes, heat_params};
 use super::stages::{self, Stage};
-use super::{StepStats, PASS_TOLERANCE_K};
+use super::StepStats;
 use crate::case::{spec::HeatSolver as Kind, Case};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::neighbours::{list::PairArray, list::PairBindings, Neighbours};
@@ -82,6 +82,8 @@ pub struct HeatSolver {
     kind: Kind,
     max_iterations: u32,
     max_passes: u32,
+    /// passes stop once T(H) and the solved T agree to this (K)
+    pass_tolerance: f32,
     /// the linear solve's relative tolerance, squared (as the GPU compares it)
     tolerance2: f32,
     /// true when heat steps advance the clock (no flow)
@@ -156,6 +158,7 @@ impl HeatSolver {
             kind: case.spec.numerics.heat_solver,
             max_iterations: case.spec.numerics.max_iterations,
             max_passes: case.spec.numerics.nonlinear_passes,
+            pass_tolerance: case.spec.numerics.pass_tolerance as f32,
             tolerance2: (case.spec.numerics.tolerance * case.spec.numerics.tolerance) as f32,
             owns_clock,
             sim,
@@ -423,7 +426,7 @@ impl HeatSolver {
                 }
             });
             rec = Recorder::new(gpu, timer);
-            if stats.mismatch <= PASS_TOLERANCE_K || pass + 1 == self.max_passes {
+            if stats.mismatch <= self.pass_tolerance || pass + 1 == self.max_passes {
                 self.run(&mut rec, stages::AFTER_LAST_PASS);
                 break;
             }

@@ -13,10 +13,18 @@
 //! A step right after metal boiled off has no estimate (the conduction around the new hole
 //! starts afresh, an event no step length resolves) and keeps the step length; so does the first.
 //!
+//! With BDF2 (`numerics.time_scheme`) the estimate is that scheme's local error,
+//! -dt^3 H''' (1 + w)^2 / (6 w (1 + 2 w)) (heat_error.wgsl), which grows like dt^2 relative
+//! to the step's change: the next step scales by the square root of tolerance / estimate.
+//!
 //! A fixed `numerics.heat_dt` turns the control off. The case's step limits
 //! (`estimate::heat_dt`: diffusion number, beam travel, output interval) stay upper bounds.
 
-use crate::case::Case;
+use crate::case::{spec::TimeScheme, Case};
+
+fn first_order() -> f64 {
+    1.0
+}
 
 /// Growth and cut of one step against the last, at most.
 const MAX_GROWTH: f64 = 2.0;
@@ -26,6 +34,8 @@ const SAFETY: f64 = 0.8;
 
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct TimeErrorSummary {
+    /// the heat step's scheme (`numerics.time_scheme`): "backward_euler" or "bdf2"
+    pub scheme: &'static str,
     /// the tolerance (`numerics.time_error`); absent with a fixed step
     pub target: Option<f64>,
     /// largest estimate of a step (relative)
@@ -43,6 +53,9 @@ pub struct TimeErrorSummary {
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct StepControl {
     tolerance: Option<f64>,
+    /// the scheme's order (the estimate grows like dt^order relative to the step's change)
+    #[serde(default = "first_order")]
+    order: f64,
     /// the longest step the case allows (s)
     limit: f64,
     /// the next step (s)
@@ -72,8 +85,13 @@ impl StepControl {
         } else {
             limit
         };
+        let order = match n.time_scheme {
+            TimeScheme::BackwardEuler => 1.0,
+            TimeScheme::Bdf2 => 2.0,
+        };
         StepControl {
             tolerance,
+            order,
             limit,
             next,
             max_estimate: 0.0,
@@ -113,15 +131,20 @@ impl StepControl {
             return;
         };
         // The estimate grows like the step that was taken (which may have been cut short to
-        // land on an output), so scale that one; change the plan by at most a factor two.
+        // land on an output) to the scheme's order, so scale that one; change the plan by at most a factor two.
         let planned = self.next;
-        self.next = (dt * SAFETY * tol / estimate)
+        self.next = (dt * (SAFETY * tol / estimate).powf(1.0 / self.order))
             .clamp(planned * MAX_CUT, planned * MAX_GROWTH)
             .min(self.limit);
     }
 
     pub fn summary(&self) -> TimeErrorSummary {
         TimeErrorSummary {
+            scheme: if self.order == 2.0 {
+                "bdf2"
+            } else {
+                "backward_euler"
+            },
             target: self.tolerance,
             max: self.max_estimate,
             mean: if self.covered > 0.0 {

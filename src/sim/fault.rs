@@ -11,7 +11,7 @@ use crate::state::Snapshot;
 use serde::Serialize;
 
 /// Picard passes that end further than this from agreeing (K) stop the run; between
-/// `PASS_TOLERANCE_K` and this they are a counted warning.
+/// `numerics.pass_tolerance` and this they are a counted warning.
 pub const PICARD_FAULT_K: f32 = 50.0;
 
 /// A step shorter than this fraction of its case's limit (the heat step's, or the flow step at
@@ -158,7 +158,7 @@ impl Simulation {
             };
             return Err(self.fault_error(gpu, kind, None));
         }
-        if s.mismatch > crate::heat::PASS_TOLERANCE_K {
+        if s.mismatch > self.case.spec.numerics.pass_tolerance as f32 {
             if s.mismatch > PICARD_FAULT_K {
                 let kind = Kind::PicardStalled {
                     mismatch: s.mismatch,

@@ -204,7 +204,8 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     );
     let te = &s.heat.time_error;
     r += &format!(
-        "heat steps: {} of {:.3e} to {:.3e} s; time error per step {:.2e} mean, {:.2e} at most{}\n",
+        "heat steps ({}): {} of {:.3e} to {:.3e} s; time error per step {:.2e} mean, {:.2e} at most{}\n",
+        te.scheme,
         s.heat.steps,
         te.dt_min_s,
         te.dt_max_s,

@@ -40,6 +40,12 @@ crate::shared_struct! {
         /// step's own enthalpy change (heat_error.wgsl), 0 when not known yet; that step's length (s)
         pub time_error: f32,
         pub dt_heat_prev: f32,
+        /// the length of the step before that one (s; 0: none), for BDF2's error estimate
+        pub dt_heat_prev2: f32,
+        /// the last step's length where BDF2 may carry its history into the next step, else 0
+        /// (the first step, and the step after metal boiled off: the removed particles took
+        /// their share of the history with them)
+        pub dt_history: f32,
     }
 }
 

@@ -27,7 +27,9 @@ pub struct ParticleState {
     pub id: wgpu::Buffer,
     /// the liquid's reference density (kg/m^3), following its thermal state (flow_eos.wgsl)
     pub rho_ref: wgpu::Buffer,
-    /// enthalpy change of the last heat step (J/kg), for its successor's time-error estimate
+    /// conducted enthalpy change (less the beam's deposit) of the last heat step and of the one
+    /// before (J/kg): BDF2's history and the time-error estimates (heat_error.wgsl); a fixed
+    /// particle keeps its last step's exchange (J) in x
     pub dh_prev: wgpu::Buffer,
     /// free-surface correction tensor per particle, (Axx, Ayy, Azz, Axy) here and (Axz, Ayz)
     /// in `corr_cross` (not kept in cell order: recomputed after every sort)
@@ -135,7 +137,7 @@ impl ParticleState {
             (&self.peak, 1),
             (&self.exchange, 2),
             (&self.rho_ref, 1),
-            (&self.dh_prev, 1),
+            (&self.dh_prev, 2),
             (&self.id, 1),
         ]
     }

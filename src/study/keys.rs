@@ -136,12 +136,14 @@ pub fn apply_sets(mut text: String, sets: &[String]) -> Result<String> {
     Ok(text)
 }
 
-/// "KEY=WORD" with a word for a value (`flow.model=metal`, `physics.vapour=gas`): lowercase
-/// letters and underscores, never a number.
+/// "KEY=WORD" with a word for a value (`flow.model=metal`, `numerics.time_scheme=bdf2`): a
+/// lowercase letter, then lowercase letters, digits and underscores, never a number.
 fn word_set(kv: &str) -> Option<(&str, &str)> {
     let (k, v) = kv.split_once('=')?;
     let v = v.trim();
-    let word = !v.is_empty() && v.chars().all(|c| c.is_ascii_lowercase() || c == '_');
+    let word = v.starts_with(|c: char| c.is_ascii_lowercase())
+        && v.chars()
+            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
     word.then_some((k.trim(), v))
 }
 
@@ -250,11 +252,18 @@ mod tests {
     fn sets_words_and_booleans() {
         let s = apply_sets(
             T.to_owned(),
-            &["flow.model=metal".into(), "output.slices=false".into()],
+            &[
+                "flow.model=metal".into(),
+                "output.slices=false".into(),
+                "numerics.time_scheme=bdf2".into(),
+                "numerics.dx=2e-4".into(),
+            ],
         )
         .unwrap();
         let v: toml::Table = s.parse().unwrap();
         assert_eq!(v["flow"]["model"].as_str(), Some("metal"));
+        assert_eq!(v["numerics"]["time_scheme"].as_str(), Some("bdf2"));
+        assert_eq!(v["numerics"]["dx"].as_float(), Some(2e-4));
         assert_eq!(v["output"]["slices"].as_bool(), Some(false));
     }
 }

@@ -13,19 +13,34 @@ struct Outcome {
     steps: u64,
     wall: f64,
     profile: Vec<(f64, f64)>,
+    /// the energy balance's relative error: all the bar's heat comes through the held face
+    balance: f64,
 }
 
 fn run_bar(per_length: u32, periodic: bool, solver: &str) -> Outcome {
+    run_bar_with(&erfc_bar::case_text(per_length, periodic, solver, 1.0))
+}
+
+/// The periodic bar at 20 particles per diffusion length with a fixed step of `diffusion_number`
+/// dx^2 / alpha under the time scheme `scheme` ("backward_euler" or "bdf2").
+fn run_bar_stepped(diffusion_number: f64, scheme: &str) -> Outcome {
+    let text = erfc_bar::case_text(20, true, "cg", diffusion_number);
+    // [numerics] is the text's last table.
+    run_bar_with(&format!("{text}time_scheme = \"{scheme}\"\n"))
+}
+
+fn run_bar_with(text: &str) -> Outcome {
     let gpu = common::gpu();
-    let text = erfc_bar::case_text(per_length, periodic, solver, 1.0);
-    let c = case::from_str(&text, "bar.toml").unwrap();
+    let c = case::from_str(text, "bar.toml").unwrap();
     let t_end = c.spec.numerics.end_time;
     let mut sim = Simulation::new(&gpu, c).unwrap();
     let start = std::time::Instant::now();
     sim.advance_to(&gpu, t_end, None, &mut |_| {}).unwrap();
     let wall = start.elapsed().as_secs_f64();
     let (error, profile) = erfc_bar::error(&sim.snapshot(&gpu), t_end);
+    let balance = sim.audit(&gpu).energy.balance_rel_error;
     Outcome {
+        balance,
         error,
         iterations: sim.counters.iterations_total,
         steps: sim.counters.steps,
@@ -100,4 +115,66 @@ fn jacobi_and_cg_agree_and_cg_needs_fewer_iterations() {
     // differ by a few times that.
     assert!(diff <= 1e-4, "CG and Jacobi differ by {diff:.2e}");
     assert!(cg.iterations < jacobi.iterations);
+}
+
+/// The relative L2 distance between two profiles of the same particles.
+fn profile_distance(a: &[(f64, f64)], b: &[(f64, f64)]) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for (p, q) in a.iter().zip(b) {
+        assert_eq!(p.0, q.0);
+        num += (p.1 - q.1).powi(2);
+        den += q.1 * q.1;
+    }
+    (num / den).sqrt()
+}
+
+#[test]
+fn bdf2_time_error_falls_as_the_step_squared_and_backward_eulers_as_the_step() {
+    // The time error alone: each run against the same bar stepped 8x finer than the finest
+    // (BDF2, its own time error there about 1e-6), so the spatial error, the same in all, drops
+    // out. Steps of 8 to 32 dx^2 / alpha: at smaller ones BDF2's error meets a floor of about
+    // 1.5e-5 (the solves' tolerance and f32 over the steps; 2.1e-5 at 4, 1.5e-5 at 2).
+    let reference = run_bar_stepped(1.0, "bdf2");
+    println!(
+        "reference: BDF2 at diffusion number 1, {} steps, error against erfc {:.3e}",
+        reference.steps, reference.error
+    );
+    let mut orders = Vec::new();
+    let mut at_largest = Vec::new();
+    for scheme in ["backward_euler", "bdf2"] {
+        let mut errs = Vec::new();
+        for d in [32.0, 16.0, 8.0] {
+            let o = run_bar_stepped(d, scheme);
+            let e = profile_distance(&o.profile, &reference.profile);
+            println!(
+                "{scheme} at diffusion number {d}: {} steps, time error {e:.3e}, error against \
+                 erfc {:.3e}, energy balance {:.2e}",
+                o.steps, o.error, o.balance
+            );
+            // BDF2's history carries the face's last exchange: booked, or the balance would
+            // be off by about a third (backward Euler here: 2e-5, f32 over the steps).
+            assert!(o.balance <= 1e-4, "energy balance {:.2e}", o.balance);
+            errs.push(e);
+        }
+        let ord: Vec<f64> = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+        println!("{scheme}: observed orders in time {ord:.2?}");
+        orders.push(ord);
+        at_largest.push(errs[0]);
+    }
+    for o in &orders[0] {
+        assert!(
+            (0.8..=1.3).contains(o),
+            "backward Euler's order in time {o:.2}, not about 1"
+        );
+    }
+    for o in &orders[1] {
+        assert!(*o >= 1.7, "BDF2's order in time {o:.2} < 1.7");
+    }
+    assert!(
+        at_largest[1] < 0.25 * at_largest[0],
+        "BDF2's time error at the largest step {:.3e} not below a quarter of backward \
+         Euler's {:.3e}",
+        at_largest[1],
+        at_largest[0]
+    );
 }
