@@ -70,7 +70,7 @@ fn per_particle(i: u32) {
         q = sim.beam_power * beam_share[i] / sim.beam_mass;
     }
     let h = enthalpy[i];
-    let rhs = -mass * (h.x - h.y) + sim.dt_heat * q + history_term(i, weights.y, mass) + flux;
+    let rhs = with_history(-mass * (h.x - h.y) + sim.dt_heat * q + flux, i, weights.y, mass);
     // The particle's own terms, before any neighbour's: where a non-finite value starts. (The
     // solve spreads it to every particle within a step.)
     if (!finite(h.x) || !finite(h.y) || !finite(q) || !finite(mass * ti.y)) {

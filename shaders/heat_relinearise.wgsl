@@ -44,6 +44,6 @@ fn per_particle(i: u32) {
     let mass = pos[i].w;
     let h = enthalpy[i];
     let gamma = time_weights(sim.dt_heat, sim.dt_history).y;
-    let rhs = -mass * (h.x - h.y) + sim.dt_heat * q + history_term(i, gamma, mass) + flux;
+    let rhs = with_history(-mass * (h.x - h.y) + sim.dt_heat * q + flux, i, gamma, mass);
     system[i] = vec4<f32>(mass * ti.y + g_sum, rhs, s.z, s.w);
 }

@@ -15,11 +15,12 @@
 @group(0) @binding(12) var<storage, read> dh_prev: array<vec2<f32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
-// The BDF2 history's share of particle i's right-hand side, gamma m_i c_prev_i (J); 0 under
-// backward Euler, where dh_prev is not read.
-fn history_term(i: u32, gamma: f32, mass: f32) -> f32 {
+// Particle i's right-hand side with the BDF2 history's share, gamma m_i c_prev_i (J), added;
+// under backward Euler (gamma 0) the right-hand side as it is, dh_prev not read (not even a
+// + 0.0, which let the compiler fuse the sum differently: the melt's runs moved in the last bits).
+fn with_history(rhs: f32, i: u32, gamma: f32, mass: f32) -> f32 {
     if (gamma == 0.0) {
-        return 0.0;
+        return rhs;
     }
-    return gamma * mass * dh_prev[i].x;
+    return rhs + gamma * mass * dh_prev[i].x;
 }

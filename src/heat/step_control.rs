@@ -131,9 +131,15 @@ impl StepControl {
             return;
         };
         // The estimate grows like the step that was taken (which may have been cut short to
-        // land on an output) to the scheme's order, so scale that one; change the plan by at most a factor two.
+        // land on an output) to the scheme's order, so scale that one (backward Euler's
+        // expression as it always was, to the last bit); change the plan by at most a factor two.
         let planned = self.next;
-        self.next = (dt * (SAFETY * tol / estimate).powf(1.0 / self.order))
+        let scaled = if self.order == 1.0 {
+            dt * SAFETY * tol / estimate
+        } else {
+            dt * (SAFETY * tol / estimate).powf(1.0 / self.order)
+        };
+        self.next = scaled
             .clamp(planned * MAX_CUT, planned * MAX_GROWTH)
             .min(self.limit);
     }
