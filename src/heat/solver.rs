@@ -13,21 +13,18 @@
 
 use super::gpu_types::{self, Solver};
 use super::params::{body_boxes, heat_params};
-use super::stages::{self, Stage};
+use super::stages;
 use super::StepStats;
 use crate::case::{spec::HeatSolver as Kind, Case};
-use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
+use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Res};
 use crate::neighbours::{list::PairArray, list::PairBindings, Neighbours};
 use crate::shared_constants::{Ledger, Mode, PerMode, PrepareScope, SolveReduce};
 use crate::sizes;
 use crate::state::{ParticleState, SimState};
-use bytemuck::bytes_of;
 use std::rc::Rc;
 
 mod benchmark;
-
-/// CG/Jacobi iterations recorded per submission before the solver state is read back.
-const BATCH: u32 = 8;
+mod step;
 
 struct Kernels {
     moments: PerMode<PrepareScope, Rc<Kernel>>,
@@ -194,7 +191,7 @@ impl HeatSolver {
             solver_staging: Staging::new(gpu, std::mem::size_of::<Solver>() as u64),
             partial_staging: Staging::new(gpu, n_partials as u64 * 16),
             sim_staging: Staging::new(gpu, std::mem::size_of::<SimState>() as u64),
-            last_iterations: [BATCH; 2],
+            last_iterations: [step::BATCH; 2],
         }
     }
 
@@ -299,85 +296,6 @@ impl HeatSolver {
         self.b = Some(b);
     }
 
-    /// Computes the free-surface correction and the pairs' geometric conductances as far as
-    /// `scope` says (everywhere after a neighbour list that is new to the solver).
-    pub fn prepare(
-        &mut self,
-        gpu: &Gpu,
-        st: &ParticleState,
-        nb: &Neighbours,
-        scope: PrepareScope,
-        timer: Option<&Timer>,
-    ) {
-        let stale = self
-            .b
-            .as_ref()
-            .is_none_or(|b| b.coefficients.is_stale(&nb.list));
-        self.refresh(gpu, st, nb);
-        let mut rec = Recorder::new(gpu, timer);
-        let scope = if stale { PrepareScope::All } else { scope };
-        self.run(&mut rec, stages::prepare(scope));
-        rec.submit();
-    }
-
-    /// Sets the step length heat-only runs use (flow runs accumulate it on the GPU).
-    pub fn set_dt(&self, gpu: &Gpu, dt: f64) {
-        gpu.queue.write_buffer(
-            &self.sim,
-            crate::state::clock::DT_HEAT_OFFSET,
-            bytes_of(&(dt as f32)),
-        );
-    }
-
-    /// Records one linear solve after `cg_init`'s inputs are ready (`first`: the step's first
-    /// pass; a later pass solves for a correction, against the first pass's right-hand side);
-    /// returns (iterations, residual relative to that right-hand side, converged). Submits
-    /// `rec` and reads the solver state between batches.
-    fn solve<'g>(
-        &mut self,
-        gpu: &'g Gpu,
-        mut rec: Recorder<'g>,
-        timer: Option<&'g Timer>,
-        first: bool,
-    ) -> (u32, f32, bool) {
-        // CG starts a step from the extrapolated change; Jacobi (a reference) from 0.
-        let start = if first && self.kind == Kind::Cg {
-            stages::SOLVE_START_GUESS
-        } else if first {
-            stages::SOLVE_START
-        } else {
-            stages::SOLVE_START_LATER
-        };
-        self.run(&mut rec, start);
-        let kind = (!first) as usize;
-        let mut batch = (self.last_iterations[kind] + 2).clamp(2, self.max_iterations.max(1));
-        let mut recorded = 0;
-        loop {
-            for _ in 0..batch {
-                self.run(&mut rec, self.iteration());
-            }
-            recorded += batch;
-            let bytes = std::mem::size_of::<Solver>() as u64;
-            rec.copy(&self.solver, self.solver_staging.buffer(), bytes);
-            rec.submit();
-            let s: Solver = self.solver_staging.read::<Solver>(gpu, bytes)[0];
-            // NaN stays NaN: the caller must see it (f32::max would drop it).
-            let residual = if s.rr.is_nan() || s.rr0.is_nan() {
-                f32::NAN
-            } else if s.rr0 > 0.0 && s.rr >= 0.0 {
-                (s.rr / s.rr0).sqrt()
-            } else {
-                0.0
-            };
-            if s.done != 0 || recorded >= self.max_iterations {
-                self.last_iterations[kind] = s.iter;
-                return (s.iter, residual, s.rr <= self.tolerance2 * s.rr0);
-            }
-            batch = BATCH.min(self.max_iterations - recorded);
-            rec = Recorder::new(gpu, timer);
-        }
-    }
-
     /// Iterations of the last first-pass solve: the first batch of the next (a checkpoint keeps
     /// it; the batch sizes change no answer, only how often the solver state is read back).
     pub fn last_iterations(&self) -> u32 {
@@ -402,111 +320,6 @@ impl HeatSolver {
     /// The residual of the last linear solve, per particle slot.
     pub fn residual(&self) -> &wgpu::Buffer {
         &self.r
-    }
-
-    /// One heat step: of the length last given to `set_dt` when heat owns the clock, else over
-    /// the flow time since the last heat step.
-    pub fn step<'g>(
-        &mut self,
-        gpu: &'g Gpu,
-        st: &ParticleState,
-        nb: &Neighbours,
-        timer: Option<&'g Timer>,
-    ) -> StepStats {
-        self.refresh(gpu, st, nb);
-        let mut stats = StepStats::default();
-        let mut rec = Recorder::new(gpu, timer);
-        let opening = if self.owns_clock {
-            stages::OPENING
-        } else {
-            stages::OPENING_AFTER_FLOW
-        };
-        self.run(&mut rec, opening);
-        for pass in 0..self.max_passes {
-            let system = if pass == 0 {
-                stages::FIRST_PASS
-            } else {
-                stages::LATER_PASS
-            };
-            self.run(&mut rec, system);
-            let (iters, residual, converged) = self.solve(gpu, rec, timer, pass == 0);
-            stats.unconverged_solves += u32::from(!converged);
-            stats.iterations += iters;
-            stats.residual = residual;
-            stats.passes = pass + 1;
-            let mut r2 = Recorder::new(gpu, timer);
-            self.run(&mut r2, stages::PASS_END);
-            let bytes = self.n_partials as u64 * 16;
-            r2.copy(&self.partials, self.partial_staging.buffer(), bytes);
-            r2.submit();
-            let parts: Vec<[f32; 4]> = self.partial_staging.read(gpu, bytes);
-            // A NaN mismatch must not fold away.
-            stats.mismatch = parts.iter().map(|p| p[3]).fold(0.0, |a, b| {
-                if a.is_nan() || b.is_nan() {
-                    f32::NAN
-                } else {
-                    a.max(b)
-                }
-            });
-            rec = Recorder::new(gpu, timer);
-            if stats.mismatch <= self.pass_tolerance || pass + 1 == self.max_passes {
-                self.run(&mut rec, stages::AFTER_LAST_PASS);
-                break;
-            }
-        }
-        self.run(&mut rec, stages::CLOSING);
-        let bytes = std::mem::size_of::<SimState>() as u64;
-        rec.copy(&self.sim, self.sim_staging.buffer(), bytes);
-        rec.submit();
-        let s: SimState = self.sim_staging.read::<SimState>(gpu, bytes)[0];
-        stats.time_error = s.time_error;
-        stats.removed = s.removed;
-        stats.dt = s.dt_heat_prev;
-        stats.max_temperature = s.max_temperature;
-        stats
-    }
-
-    /// One iteration of the configured linear solver.
-    fn iteration(&self) -> &'static [Stage] {
-        match self.kind {
-            Kind::Cg => stages::CG_ITERATION,
-            Kind::Jacobi => stages::JACOBI_ITERATION,
-        }
-    }
-
-    /// Records `list`, each stage under its name (the profile's rows).
-    fn run(&self, rec: &mut Recorder, list: &[Stage]) {
-        crate::gpu::stages::run(rec, list, |rec, s| self.record(rec, s));
-    }
-
-    /// One stage: its kernel, bindings and dispatch size.
-    fn record(&self, rec: &mut Recorder, stage: Stage) {
-        let (k, b, n) = (&self.k, self.b.as_ref().unwrap(), self.n);
-        match stage {
-            Stage::Ledger(m) => rec.dispatch_groups(&k.ledger[m], &b.ledger[m], (1, 1, 1)),
-            Stage::Reduce(m) => rec.dispatch_groups(&k.cg_reduce[m], &b.cg_reduce[m], (1, 1, 1)),
-            Stage::BeamShare => rec.dispatch_reduce(&k.beam_share, &b.beam_share, n),
-            Stage::State => rec.dispatch(&k.state, &b.state, n),
-            Stage::Coefficients => b.coefficients.record(rec, &k.coefficients),
-            Stage::Relinearise => b.relinearise.record(rec, &k.relinearise),
-            Stage::SolveInit => rec.dispatch_reduce(&k.cg_init, &b.cg_init, n),
-            Stage::Guess => rec.dispatch(&k.guess, &b.guess, n),
-            Stage::GuessProduct => b.spmv_guess.record(rec, &k.spmv_guess),
-            Stage::SolveInitGuess => rec.dispatch_reduce(&k.cg_init_guess, &b.cg_init_guess, n),
-            Stage::Product => b.spmv.record(rec, &k.spmv),
-            Stage::Dot => rec.dispatch_reduce(&k.dot, &b.dot, n),
-            Stage::CgUpdate => rec.dispatch_reduce(&k.cg_update, &b.cg_update, n),
-            Stage::Direction => rec.dispatch(&k.direction, &b.direction, n),
-            Stage::JacobiSweep => b.jacobi_sweep.record(rec, &k.jacobi_sweep),
-            Stage::JacobiNorm => rec.dispatch_reduce(&k.jacobi_norm, &b.jacobi_norm, n),
-            Stage::Update => rec.dispatch_reduce(&k.update, &b.update, n),
-            Stage::Exchange => b.exchange.record(rec, &k.exchange),
-            Stage::TimeError => rec.dispatch_reduce(&k.time_error, &b.time_error, n),
-            Stage::Finish => rec.dispatch_reduce(&k.finish, &b.finish, n),
-            Stage::MarkNearRemoved => b.near_removed.record(rec, &k.near_removed),
-            Stage::Moments(m) => b.moments[m].record(rec, &k.moments[m]),
-            Stage::Geometry(m) => b.geometry[m].record(rec, &k.geometry[m]),
-        }
     }
 
     /// Reads the clock and ledger.
