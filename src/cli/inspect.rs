@@ -97,11 +97,13 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
     if p.flow {
         let dt = estimate::flow_dt(&c);
         println!(
-            "  flow step at rest: {:.4e} s (sound speed {:.3} m/s, Courant {}), ~{} steps",
+            "  flow step at rest: {:.4e} s (sound speed {:.3} m/s, Courant {}), ~{} steps; \
+             artificial viscosity alpha {:.3}",
             dt,
             estimate::sound_speed(&c),
             c.spec.numerics.courant,
-            (c.spec.numerics.end_time / dt).ceil()
+            (c.spec.numerics.end_time / dt).ceil(),
+            c.spec.flow.alpha()
         );
     }
     if let Some(b) = c.beam() {

@@ -178,6 +178,7 @@ fn summary_at(
         },
         flow: sim.flow.as_ref().map(|_| FlowSummary {
             sound_speed: crate::estimate::sound_speed(&sim.case),
+            alpha: sim.case.spec.flow.alpha(),
             dt: sim.counters.last_dt,
             dt_at_rest: crate::estimate::flow_dt(&sim.case),
             dt_mean: sim.counters.time / sim.counters.flow_steps.max(1) as f64,

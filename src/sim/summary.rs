@@ -56,6 +56,8 @@ pub struct FlowSummary {
     /// artificial sound speed c0 (m/s)
     #[serde(rename = "sound_speed_m_s")]
     pub sound_speed: f64,
+    /// the artificial viscosity's alpha that ran (`flow.alpha`, else the model's)
+    pub alpha: f64,
     /// the last flow step (s)
     #[serde(rename = "dt_s")]
     pub dt: f64,
@@ -223,10 +225,10 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     );
     if let Some(f) = &s.flow {
         r += &format!(
-            "melt flow: sound speed {:.3} m/s, flow step {:.3e} s (at rest {:.3e} s, mean {:.3e} s), \
+            "melt flow: sound speed {:.3} m/s, artificial viscosity alpha {:.3}, flow step {:.3e} s (at rest {:.3e} s, mean {:.3e} s), \
              {} flow steps, {} heat steps, {} list rebuilds, density by {}; peak speed {:.3} m/s \
              (at about t = {:.4} s)\n",
-            f.sound_speed, f.dt, f.dt_at_rest, f.dt_mean, f.steps, f.heat_steps, f.neighbour_rebuilds, f.density,
+            f.sound_speed, f.alpha, f.dt, f.dt_at_rest, f.dt_mean, f.steps, f.heat_steps, f.neighbour_rebuilds, f.density,
             f.peak_speed, f.peak_speed_time
         );
     }

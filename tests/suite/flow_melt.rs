@@ -97,23 +97,34 @@ fn laplace_pressure_of_a_drop_at_rest() {
     assert!(e.abs() <= 0.05, "Laplace pressure error {e:.4}");
 }
 
-/// Known failure (issue 12): the deformation does not ring as one clean l = 2 mode. At
-/// mu = 5e-3 Pa s the first half period is Rayleigh's (0.0124 s) but the amplitude grows (the
-/// continuum surface force is not a conservative form and can feed the mode energy) and
-/// the later half periods stretch to 0.0175 s, +28.6% over 2.6 periods; at 2e-2 Pa s the
-/// signal is irregular after 1.5 periods. The drop also sets itself moving: the force's sum,
-/// sigma sum V kappa n, is zero only where the estimated curvature is exact, and its centre of
-/// mass speeds up from 1e-8 to about 0.07 m/s, tenfold every 5 ms at first (printed). Not the
-/// cause: the time step (at courant 0.1, 5506 steps, the period is +37.6%) or a spin of the drop
-/// (it turns at about 1 rad/s; an orientation-free measure of the deformation stretches alike).
-/// Tried and not kept: the curvature at the particle's own layer instead of the face's (drift
-/// and growth larger); the variational form E = sigma sum V f(|n|) with its exact pairwise
-/// gradient (momentum kept to 1e-8 m/s, but that energy follows the count of surface particles
-/// more than the area: the mode rang at half Rayleigh's frequency, or with s0 h = 0.05 stretched
-/// and drowned in lattice noise whose kinetic energy grew threefold); a pairwise cohesion force
-/// with zero virial on the lattice, calibrated to sigma by the lattice's cleavage energy (the
-/// deformation creeps down to a quarter and stays, like a solid: no ringing). Run with --ignored
-/// to see it.
+/// Known failure (issue 12): the deformation does not ring as one clean l = 2 mode. At mu = 5e-3 Pa
+/// s the first half period is Rayleigh's (0.0124 s) but the amplitude grows (the continuum surface
+/// force is not a conservative form and can feed the mode energy) and the later half periods
+/// stretch to 0.0175 s, +28.6% over 2.6 periods; at 2e-2 Pa s the signal is irregular after 1.5
+/// periods. The drop also sets itself moving: the force's sum, sigma sum V kappa n, is zero only
+/// where the estimated curvature is exact, and its centre of mass speeds up from 1e-8 to about 0.07
+/// m/s, tenfold every 5 ms at first (printed). Not the cause: the time step (at courant 0.1, 5506
+/// steps, the period is +37.6%) or a spin of the drop (it turns at about 1 rad/s; an
+/// orientation-free measure of the deformation stretches alike). What damps it, and what does not
+/// (`flow.alpha`, the model's 0.05 by default; c0 = 6.3 m/s): alpha 0.1 +55.4% and 6.8e-2 m/s; 0.2
+/// +11.7% and 4.5e-4 m/s (alpha c0 at the capillary speed of one spacing, sqrt(sigma / (rho dx));
+/// 0.19999 gave +8.0% and 7.2e-4 m/s: the measure moves by points with the last bits); 0.5 +6.4%
+/// and 3.8e-5 m/s. At 12 spacings per radius alpha 0.05 rings within +0.47% but drifts at 4.8e-2
+/// m/s, alpha 0.2 lets the deformation grow fivefold in 30 ms, 0.239 rings within +1.4% and drifts
+/// at 5.0e-3 m/s, and at 10 spacings alpha 0.05 it grows threefold in 20 ms: the surface force's
+/// error feeds the mode at every resolution, and viscosity only sometimes outweighs it. Tried and
+/// not kept: the curvature at the particle's own layer instead of the face's (drift and growth
+/// larger); the variational form E = sigma sum V f(|n|) with its exact pairwise gradient (momentum
+/// kept to 1e-8 m/s, but that energy follows the count of surface particles more than the area: the
+/// mode rang at half Rayleigh's frequency, or with s0 h = 0.05 stretched and drowned in lattice
+/// noise whose kinetic energy grew threefold); a pairwise cohesion force with zero virial on the
+/// lattice, calibrated to sigma by the lattice's cleavage energy (the deformation creeps down to a
+/// quarter and stays, like a solid: no ringing); the momentum-conserving stress form sigma |n| (I -
+/// n^ n^) (a drop at rest at 12 spacings: the Laplace pressure -50.0%, half, as next to vacuum half
+/// of each particle's pairs are missing; with that factor restored the deformation fell to half and
+/// swung back without crossing, and with the bulk's |n| h < 0.2 cut off it grew: the tension sigma
+/// |n| varies along a discrete face, and its tangential gradient is a spurious Marangoni force).
+/// Run with --ignored to see it.
 #[test]
 #[ignore]
 fn oscillating_drop_keeps_rayleighs_period() {
@@ -168,9 +179,10 @@ fn oscillating_drop_keeps_rayleighs_period() {
         2.0 * (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     let err = (measured - exact) / exact;
     println!(
-        "oscillating drop, R = {r_eq:.4e} m ({} particles, {} flow steps): period {measured:.5} s, Rayleigh {exact:.5} s, error {:+.2}% ({} crossings); centre of mass at {drift:.2e} m/s (capillary velocity sqrt(sigma / rho R) {:.3} m/s)",
+        "oscillating drop, R = {r_eq:.4e} m ({} particles, {} flow steps, alpha {:.3}): period {measured:.5} s, Rayleigh {exact:.5} s, error {:+.2}% ({} crossings); centre of mass at {drift:.2e} m/s (capillary velocity sqrt(sigma / rho R) {:.3} m/s)",
         snap.len(),
         sim.counters.flow_steps,
+        sim.case.spec.flow.alpha(),
         100.0 * err,
         crossings.len(),
         (sigma / (rho * r_eq)).sqrt()
@@ -256,8 +268,9 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
         );
     }
     println!(
-        "slot bridge, {} flow steps: finite {finite}, outflow {outflow:e} kg, liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
-        sim.counters.flow_steps
+        "slot bridge, {} flow steps, alpha {:.3}: finite {finite}, outflow {outflow:e} kg, liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
+        sim.counters.flow_steps,
+        sim.case.spec.flow.alpha()
     );
     assert!(finite && outflow == 0.0 && below == 0);
 }
