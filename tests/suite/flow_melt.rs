@@ -162,10 +162,10 @@ fn oscillating_drop_keeps_rayleighs_period() {
         .sum::<f64>()
         .sqrt();
     // Half periods between crossings of the mean deformation.
-    let mean = track.iter().map(|s| s.1).sum::<f64>() / track.len() as f64;
+    let mean_deformation = track.iter().map(|s| s.1).sum::<f64>() / track.len() as f64;
     let mut crossings = Vec::new();
     for w in track.windows(2) {
-        let (a, b) = ((w[0].1 - mean), (w[1].1 - mean));
+        let (a, b) = ((w[0].1 - mean_deformation), (w[1].1 - mean_deformation));
         if a * b < 0.0 {
             crossings.push(w[0].0 + (w[1].0 - w[0].0) * a / (a - b));
         }
