@@ -8,6 +8,8 @@
 // opposite, so energy is conserved. A fixed-temperature neighbour moves to the right-hand side.
 // system[i] = (diagonal, b_i, sum over fixed neighbours of G, of G T_b); coef[k] = G of entry k
 // (0 for fixed and removed neighbours).
+// A neighbour is read from pair_state (its T, chi and flags in one vec2: pair_state.wgsl); its
+// flags word only where the case has several materials (MIXED).
 #import index
 #import cells
 #import chunk
@@ -16,10 +18,14 @@
 #import heat
 #import chunk_entry
 #import heat_system
+#import pair_state
+
+override MIXED: bool = true;
 
 @group(0) @binding(11) var<storage, read_write> guard: array<atomic<u32>>;
 @group(1) @binding(2) var<storage, read_write> coef: array<f32>;
 @group(1) @binding(3) var<storage, read> geo: array<f32>;
+@group(0) @binding(13) var<storage, read> pair_state: array<vec2<f32>>;
 
 fn per_particle(i: u32) {
     let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
@@ -43,27 +49,30 @@ fn per_particle(i: u32) {
     var gt_fixed = 0.0;
     for (var k = span.x; k < span.y; k = k + 1u) {
         let j = entry_index(nbr_list[k]);
-        let infj = info[j];
-        if (has(infj, REMOVED)) {
+        let sj = pair_state[j];
+        if (pair_removed(sj)) {
             coef[k] = 0.0;
             continue;
         }
-        let tj = thermal[j];
+        let tj = sj.x;
         // Most neighbours share the particle's material: load another only when needed.
         var mj = mi;
-        if (material_of(infj) != material_of(inf)) {
-            mj = materials[material_of(infj)];
+        if (MIXED) {
+            let infj = info[j];
+            if (material_of(infj) != material_of(inf)) {
+                mj = materials[material_of(infj)];
+            }
         }
-        let g = dt * geo[k] * pair_conductivity(mi, ti.x, ti.z, piece, mj, tj.x, tj.z);
-        if (has(infj, FIXED)) {
+        let g = dt * geo[k] * pair_conductivity(mi, ti.x, ti.z, piece, mj, tj, pair_chi(sj));
+        if (pair_fixed(sj)) {
             g_fixed = g_fixed + g;
-            gt_fixed = gt_fixed + g * tj.x;
+            gt_fixed = gt_fixed + g * tj;
             coef[k] = 0.0;
         } else {
             coef[k] = g;
         }
         diag = diag + g;
-        flux = flux + g * (tj.x - ti.x);
+        flux = flux + g * (tj - ti.x);
     }
     var q = 0.0;
     if (sim.beam_mass > 0.0) {

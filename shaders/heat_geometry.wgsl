@@ -41,6 +41,9 @@ fn outside_fraction(p: vec3<f32>, q: vec3<f32>, lo: vec3<f32>, hi: vec3<f32>) ->
 }
 
 fn per_particle(i: u32) {
+    if (!may_touch_changed(i)) {
+        return;
+    }
     let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     let pi = pos[i];
     // V_i (-W'/r), grouped so that no partial product underflows f32 at micrometre spacings.

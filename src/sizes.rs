@@ -70,6 +70,9 @@ pub const CG_P: Array = array("cg p", 4, Always);
 pub const CG_Q: Array = array("cg q", 4, Always);
 pub const BEAM_SHARE: Array = array("beam share", 4, Always);
 pub const HEAT_SYSTEM: Array = array("heat system", 16, Always);
+/// (T, conductivity) with the neighbour's flags folded in, for the conductances' gather
+/// (heat_state.wgsl writes it, heat_coefficients.wgsl reads it)
+pub const HEAT_PAIR_STATE: Array = array("heat pair state", 8, Always);
 // The cell sort and the list offsets (neighbours/).
 pub const CELL_OF: Array = array("cell_of", 4, Always);
 pub const RANK: Array = array("rank", 4, Always);
@@ -113,6 +116,7 @@ pub const PER_PARTICLE: &[Array] = &[
     CG_Q,
     BEAM_SHARE,
     HEAT_SYSTEM,
+    HEAT_PAIR_STATE,
     CELL_OF,
     RANK,
     PERM,

@@ -29,7 +29,8 @@ mod step;
 struct Kernels {
     moments: PerMode<PrepareScope, Rc<Kernel>>,
     geometry: PerMode<PrepareScope, Rc<Kernel>>,
-    near_removed: Rc<Kernel>,
+    /// the rings around evaporated particles: marked 1, then beside them 2
+    near_removed: [Rc<Kernel>; 2],
     state: Rc<Kernel>,
     coefficients: Rc<Kernel>,
     relinearise: Rc<Kernel>,
@@ -69,7 +70,7 @@ struct Bound {
     jacobi_norm: Bindings,
     moments: PerMode<PrepareScope, PairBindings>,
     geometry: PerMode<PrepareScope, PairBindings>,
-    near_removed: PairBindings,
+    near_removed: [PairBindings; 2],
     coefficients: PairBindings,
     relinearise: PairBindings,
     spmv: PairBindings,
@@ -103,6 +104,8 @@ pub struct HeatSolver {
     p: wgpu::Buffer,
     q: wgpu::Buffer,
     pub system: wgpu::Buffer,
+    /// each particle's (T, conductivity) with its flags folded in (heat_state.wgsl)
+    pair_state: wgpu::Buffer,
     /// the lowest slot whose own terms of the heat equation were not finite (u32::MAX: none;
     /// heat_coefficients.wgsl), read only when a step went non-finite
     pub guard: wgpu::Buffer,
@@ -134,9 +137,13 @@ impl HeatSolver {
             geometry: PerMode::new(|m: PrepareScope| {
                 gpu.kernel("heat_geometry", &[("SCOPE", m.value() as f64)])
             }),
-            near_removed: gpu.kernel("heat_near_removed", &[]),
+            near_removed: [1.0, 2.0].map(|ring| gpu.kernel("heat_near_removed", &[("RING", ring)])),
             state: gpu.kernel("heat_state", &[]),
-            coefficients: gpu.kernel("heat_coefficients", &[]),
+            // One material: a neighbour's flags word is not loaded (heat_coefficients.wgsl).
+            coefficients: gpu.kernel(
+                "heat_coefficients",
+                &[("MIXED", f64::from(u8::from(case.materials.len() > 1)))],
+            ),
             relinearise: gpu.kernel("heat_relinearise", &[]),
             beam_share: gpu.kernel("beam_share", &[]),
             ledger: PerMode::new(|m: Ledger| {
@@ -182,6 +189,7 @@ impl HeatSolver {
             p: sizes::CG_P.zeroed(gpu, n as u64),
             q: sizes::CG_Q.zeroed(gpu, n as u64),
             system: sizes::HEAT_SYSTEM.zeroed(gpu, n as u64),
+            pair_state: sizes::HEAT_PAIR_STATE.zeroed(gpu, n as u64),
             guard: buffer::storage_init(gpu, "heat guard", &[u32::MAX]),
             beam_share: sizes::BEAM_SHARE.zeroed(gpu, n as u64),
             coef: PairArray::new(gpu, &sizes::HEAT_COEF),
@@ -231,6 +239,7 @@ impl HeatSolver {
             ("bodies", (&self.bodies).into()),
             ("solver", (&self.solver).into()),
             ("system", (&self.system).into()),
+            ("pair_state", (&self.pair_state).into()),
             ("guard", (&self.guard).into()),
             ("beam_share", (&self.beam_share).into()),
             ("x", (&self.x).into()),
@@ -277,7 +286,7 @@ impl HeatSolver {
             geometry: k
                 .geometry
                 .map(|k| nb.list.bind_pairs_with(gpu, k, &pool, &per_pair)),
-            near_removed: nb.list.bind_pairs(gpu, &k.near_removed, &pool),
+            near_removed: [0, 1].map(|r| nb.list.bind_pairs(gpu, &k.near_removed[r], &pool)),
             coefficients: nb
                 .list
                 .bind_pairs_with(gpu, &k.coefficients, &pool, &per_pair),
@@ -314,7 +323,7 @@ impl HeatSolver {
     /// until the next solve, which reuses the scratch).
     pub fn marked_near_removed(&self, gpu: &Gpu) -> usize {
         let marks: Vec<f32> = buffer::read(gpu, &self.z, 0, self.n as u64);
-        marks.iter().filter(|&&m| m != 0.0).count()
+        marks.iter().filter(|&&m| m == 1.0).count()
     }
 
     /// The residual of the last linear solve, per particle slot.

@@ -58,8 +58,11 @@ pub enum Stage {
     TimeError,
     /// evaporation, the peak temperature (heat_finish.wgsl)
     Finish,
-    /// the particles next to one that boiled off in the last step (heat_near_removed.wgsl)
+    /// the particles next to one that boiled off in the last step, by scatter from those
+    /// (heat_near_removed.wgsl, RING 1; the scratch cleared first)
     MarkNearRemoved,
+    /// their neighbours, whose pairs with them changed (RING 2)
+    MarkBesideRemoved,
     /// free-surface moments and the pairs' geometric conductances (heat_moments.wgsl,
     /// heat_geometry.wgsl), as far as the scope says
     Moments(PrepareScope),
@@ -98,6 +101,7 @@ impl crate::gpu::stages::Stage for Stage {
             Stage::TimeError => "heat_error",
             Stage::Finish => "heat_finish",
             Stage::MarkNearRemoved => "heat_near_removed",
+            Stage::MarkBesideRemoved => "heat_near_removed:beside",
             Stage::Moments(PrepareScope::All) => "heat_moments",
             Stage::Geometry(PrepareScope::All) => "heat_geometry",
             Stage::Moments(PrepareScope::NearMelt) => "heat_moments:near_melt",
@@ -165,6 +169,7 @@ pub fn prepare(scope: PrepareScope) -> &'static [Stage] {
         ],
         PrepareScope::NearRemoved => &[
             Stage::MarkNearRemoved,
+            Stage::MarkBesideRemoved,
             Stage::Moments(PrepareScope::NearRemoved),
             Stage::Geometry(PrepareScope::NearRemoved),
         ],

@@ -191,7 +191,11 @@ impl HeatSolver {
             Stage::Exchange => b.exchange.record(rec, &k.exchange),
             Stage::TimeError => rec.dispatch_reduce(&k.time_error, &b.time_error, n),
             Stage::Finish => rec.dispatch_reduce(&k.finish, &b.finish, n),
-            Stage::MarkNearRemoved => b.near_removed.record(rec, &k.near_removed),
+            Stage::MarkNearRemoved => {
+                rec.clear(&self.z);
+                b.near_removed[0].record(rec, &k.near_removed[0]);
+            }
+            Stage::MarkBesideRemoved => b.near_removed[1].record(rec, &k.near_removed[1]),
             Stage::Moments(m) => b.moments[m].record(rec, &k.moments[m]),
             Stage::Geometry(m) => b.geometry[m].record(rec, &k.geometry[m]),
         }
