@@ -123,7 +123,10 @@ fn laplace_pressure_of_a_drop_at_rest() {
 /// n^ n^) (a drop at rest at 12 spacings: the Laplace pressure -50.0%, half, as next to vacuum half
 /// of each particle's pairs are missing; with that factor restored the deformation fell to half and
 /// swung back without crossing, and with the bulk's |n| h < 0.2 cut off it grew: the tension sigma
-/// |n| varies along a discrete face, and its tangential gradient is a spurious Marangoni force).
+/// |n| varies along a discrete face, and its tangential gradient is a spurious Marangoni force);
+/// the face's curvature averaged over the face particles around each (a pass of its own: +15.5%,
+/// 3.5e-2 m/s, but the slot bridge below lost 36 particles' mass against 15); the pressure
+/// clamped at the ambient (the drop stopped swinging through its mean shape).
 /// Run with --ignored to see it.
 #[test]
 #[ignore]
