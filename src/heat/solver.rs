@@ -32,6 +32,7 @@ struct Kernels {
     /// the rings around evaporated particles: marked 1, then beside them 2
     near_removed: [Rc<Kernel>; 2],
     state: Rc<Kernel>,
+    state_first: Rc<Kernel>,
     coefficients: Rc<Kernel>,
     relinearise: Rc<Kernel>,
     beam_share: Rc<Kernel>,
@@ -55,6 +56,7 @@ struct Kernels {
 
 struct Bound {
     state: Bindings,
+    state_first: Bindings,
     beam_share: Bindings,
     ledger: PerMode<Ledger, Bindings>,
     time_error: Bindings,
@@ -139,6 +141,7 @@ impl HeatSolver {
             }),
             near_removed: [1.0, 2.0].map(|ring| gpu.kernel("heat_near_removed", &[("RING", ring)])),
             state: gpu.kernel("heat_state", &[]),
+            state_first: gpu.kernel("heat_state", &[("FIRST", 1.0)]),
             // One material: a neighbour's flags word is not loaded (heat_coefficients.wgsl).
             coefficients: gpu.kernel(
                 "heat_coefficients",
@@ -269,6 +272,7 @@ impl HeatSolver {
         let per_pair = [("coef", &self.coef), ("geo", &self.geo)];
         let b = Bound {
             state: one(&k.state),
+            state_first: one(&k.state_first),
             beam_share: one(&k.beam_share),
             ledger: k.ledger.map(|k| one(k)),
             time_error: one(&k.time_error),

@@ -23,6 +23,8 @@ pub enum Stage {
     BeamShare,
     /// T(H), the capacities and the phase of each particle (heat_state.wgsl)
     State,
+    /// the same at a step's first pass, the capacity the secant over the predicted change
+    StateFirst,
     /// the pairs' conductances at the step's start and the system (heat_coefficients.wgsl)
     Coefficients,
     /// a later pass's capacities and right-hand side with the conductances kept
@@ -79,6 +81,7 @@ impl crate::gpu::stages::Stage for Stage {
             Stage::Ledger(Ledger::TimeError) => "heat_ledger:time_error",
             Stage::BeamShare => "beam_share",
             Stage::State => "heat_state",
+            Stage::StateFirst => "heat_state:first",
             Stage::Coefficients => "heat_coefficients",
             Stage::Relinearise => "heat_relinearise",
             Stage::SolveInit => "cg_init",
@@ -121,7 +124,7 @@ pub const OPENING_AFTER_FLOW: &[Stage] = &[
     Stage::Ledger(Ledger::BeamIn),
 ];
 /// The first pass's system: conductances once a step, at its start.
-pub const FIRST_PASS: &[Stage] = &[Stage::State, Stage::Coefficients];
+pub const FIRST_PASS: &[Stage] = &[Stage::StateFirst, Stage::Coefficients];
 /// A later pass's: only what the linearisation of H(T) changes.
 pub const LATER_PASS: &[Stage] = &[Stage::State, Stage::Relinearise];
 pub const SOLVE_START: &[Stage] = &[Stage::SolveInit, Stage::Reduce(SolveReduce::Start)];

@@ -175,6 +175,7 @@ impl HeatSolver {
             Stage::Reduce(m) => rec.dispatch_groups(&k.cg_reduce[m], &b.cg_reduce[m], (1, 1, 1)),
             Stage::BeamShare => rec.dispatch_reduce(&k.beam_share, &b.beam_share, n),
             Stage::State => rec.dispatch(&k.state, &b.state, n),
+            Stage::StateFirst => rec.dispatch(&k.state_first, &b.state_first, n),
             Stage::Coefficients => b.coefficients.record(rec, &k.coefficients),
             Stage::Relinearise => b.relinearise.record(rec, &k.relinearise),
             Stage::SolveInit => rec.dispatch_reduce(&k.cg_init, &b.cg_init, n),
