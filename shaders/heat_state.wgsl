@@ -1,7 +1,8 @@
 // Thermal state of every particle from its enthalpy: temperature, dH/dT (the linearisation's
 // heat capacity: the tangent, or at a step's first pass the secant, FIRST below), conductivity
-// and liquid fraction. Fixed particles are at their body's temperature. pair_state[i] repeats
-// (T, chi) with the flags, for the conductances' gather (pair_state.wgsl).
+// and liquid fraction. Fixed particles are at their body's temperature. At the first pass
+// pair_state[i] repeats (T, chi) with the flags, for the conductances' gather (pair_state.wgsl);
+// a later pass keeps the conductances and does not read it.
 #import index
 #import params
 #import flags
@@ -33,19 +34,23 @@ fn per_particle(i: u32) {
         let tb = bodies[body_of(inf)].fixed_temperature;
         let chi = conductivity_at(m, tb);
         thermal[i] = vec4<f32>(tb, 1.0, chi, 0.0);
-        pair_state[i] = pair_state_of(inf, tb, chi);
+        if (FIRST) {
+            pair_state[i] = pair_state_of(inf, tb, chi);
+        }
         return;
     }
     let t = temperature_of(m, h);
     let chi = conductivity_of(m, h);
     var c = capacity_of(m, h);
-    if (FIRST && !has(inf, REMOVED)) {
-        let dh = enthalpy_guess(i);
-        let dt = temperature_of(m, h + dh) - t;
-        if (abs(dt) > 1e-3) {
-            c = dh / dt;
+    if (FIRST) {
+        if (!has(inf, REMOVED)) {
+            let dh = enthalpy_guess(i);
+            let dt = temperature_of(m, h + dh) - t;
+            if (abs(dt) > 1e-3) {
+                c = dh / dt;
+            }
         }
+        pair_state[i] = pair_state_of(inf, t, chi);
     }
     thermal[i] = vec4<f32>(t, c, chi, liquid_fraction(m, h));
-    pair_state[i] = pair_state_of(inf, t, chi);
 }

@@ -71,7 +71,7 @@ pub const CG_Q: Array = array("cg q", 4, Always);
 pub const BEAM_SHARE: Array = array("beam share", 4, Always);
 pub const HEAT_SYSTEM: Array = array("heat system", 16, Always);
 /// (T, conductivity) with the neighbour's flags folded in, for the conductances' gather
-/// (heat_state.wgsl writes it, heat_coefficients.wgsl reads it)
+/// (heat_state.wgsl writes it at a step's first pass, heat_coefficients.wgsl reads it)
 pub const HEAT_PAIR_STATE: Array = array("heat pair state", 8, Always);
 // The cell sort and the list offsets (neighbours/).
 pub const CELL_OF: Array = array("cell_of", 4, Always);

@@ -3,7 +3,7 @@
 // only decides a branch costs as much as one that feeds the sum): (T, chi) with the flags
 // folded into chi's bits. A removed particle holds the NaN pattern REMOVED_CHI; a fixed one its
 // chi with the sign bit set (-0.0 for a chi of 0 keeps the flag).
-// heat_state.wgsl writes it before every pass; heat_coefficients.wgsl reads it.
+// heat_state.wgsl (FIRST) writes it at a step's first pass; heat_coefficients.wgsl reads it.
 
 const REMOVED_CHI: u32 = 0xffffffffu;
 

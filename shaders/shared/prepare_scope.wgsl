@@ -1,8 +1,8 @@
 // Where heat_moments.wgsl and heat_geometry.wgsl recompute (SCOPE, modes from Rust:
 // shared_constants::PrepareScope): everywhere; where the melt moves; or around the particles
-// that boiled off in the last heat step (near_removed 1, heat_near_removed.wgsl; 2 beside them). Elsewhere a
-// neighbourhood is unchanged since the last pass, and so are its tensors and conductances. The
-// stage declares `info` and `near_removed`.
+// that boiled off in the last heat step (near_removed 1, heat_near_removed.wgsl; 2 beside
+// them). Elsewhere a neighbourhood is unchanged since the last pass, and so are its tensors and
+// conductances. The stage declares `info` and `near_removed`.
 #import flags
 
 override SCOPE: u32 = 0u;
