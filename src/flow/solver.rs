@@ -136,8 +136,13 @@ pub struct FlowSolver {
     b: Option<Bound>,
     sb: Option<SubsetBound>,
     staging: Staging,
-    /// steps per submission, adapted to the last step size
+    /// steps per submission, adapted to the last step size and to how long lists last
     batch: u32,
+    /// the clock's flow step count when the last batch ended (to count a batch's steps)
+    steps_read: u32,
+    /// flow steps since the last neighbour rebuild, and how many the last lists lasted
+    since_rebuild: u32,
+    list_life: u32,
     /// particles that left the domain in the last batch (removed, booked as outflow, dropped
     /// from the index lists by `run`)
     pub outflows: u32,
@@ -146,6 +151,9 @@ pub struct FlowSolver {
 }
 
 const SIM_BYTES: u64 = std::mem::size_of::<SimState>() as u64;
+
+/// The most flow steps recorded in one submission.
+const MAX_BATCH: u32 = 64;
 
 impl FlowSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32) -> FlowSolver {
@@ -210,6 +218,9 @@ impl FlowSolver {
             sb: None,
             staging: Staging::new(gpu, 32 + SIM_BYTES),
             batch: 4,
+            steps_read: 0,
+            since_rebuild: 0,
+            list_life: MAX_BATCH,
             outflows: 0,
             peak_speed: 0.0,
         }
@@ -352,7 +363,35 @@ impl FlowSolver {
         rec.copy(&inp.st.pos, &self.pos_build, self.n as u64 * 16);
         rec.clear(&self.flags);
         rec.submit();
+        self.since_rebuild = 0;
         self.phases_changed(inp);
+    }
+
+    /// Sizes the next batch: aimed at the target with the current step size, and no longer
+    /// than the lists are expected to last (as long as the last ones did). The steps a batch
+    /// records past its halt still run, each kernel returning at once, and on lavapipe such an
+    /// empty dispatch costs about 0.1 ms: a small dam break whose lists last 8 steps ran 6.8
+    /// steps' dispatches for each step it took with batches of 64.
+    fn plan_next_batch(&mut self, sim: &SimState, target: f64, recorded: u32, end: BatchEnd) {
+        let done = sim.flow_steps.saturating_sub(self.steps_read).min(recorded);
+        self.steps_read = sim.flow_steps;
+        self.since_rebuild += done;
+        if end == BatchEnd::Rebuild {
+            // the caller rebuilds the lists before the next batch
+            self.list_life = self.since_rebuild.max(1);
+            self.since_rebuild = 0;
+        }
+        let mut next = MAX_BATCH;
+        if sim.dt_flow > 0.0 {
+            let left = ((target - sim.time as f64) / sim.dt_flow as f64).ceil();
+            next = left.clamp(1.0, MAX_BATCH as f64) as u32;
+        }
+        let life_left = match self.list_life.checked_sub(self.since_rebuild) {
+            Some(l) if l > 0 => l,
+            // the lists outlived the estimate: go on in quarters of it
+            _ => self.list_life.div_ceil(4),
+        };
+        self.batch = next.min(life_left).max(1);
     }
 
     /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
@@ -449,11 +488,6 @@ impl FlowSolver {
                 particle: flags[FLAG_PARTICLE].saturating_sub(1),
             });
         }
-        // Aim the next batch at the target with the current step size, within [1, 64].
-        if sim.dt_flow > 0.0 {
-            let left = ((target - sim.time as f64) / sim.dt_flow as f64).ceil();
-            self.batch = left.clamp(1.0, 64.0) as u32;
-        }
         let end = if flags[FLAG_TARGET] != 0 {
             BatchEnd::Target
         } else if flags[FLAG_PENDING] != 0 {
@@ -461,6 +495,7 @@ impl FlowSolver {
         } else {
             BatchEnd::Steps
         };
+        self.plan_next_batch(&sim, target, steps, end);
         // Particles that left the domain leave the index lists (a rebuild remakes them anyway).
         if self.outflows > 0 && end != BatchEnd::Rebuild {
             self.phases_changed(inp);
