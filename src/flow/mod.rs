@@ -1,7 +1,9 @@
 //! Melt flow: weakly compressible SPH (seed eq. 3) on the GPU.
 
+pub mod batch;
 pub mod gpu_types;
 pub mod solver;
 pub mod stages;
 
-pub use solver::{BatchEnd, FlowFault, FlowInputs, FlowSolver};
+pub use batch::BatchEnd;
+pub use solver::{FlowFault, FlowInputs, FlowSolver};

@@ -7,6 +7,7 @@
 //! runs over them, so a weld whose melt pool is a few thousand particles of millions pays for
 //! the melt pool.
 
+use super::batch::{BatchEnd, BatchPlan};
 use super::gpu_types::{flow_params, FlowParams};
 use super::stages::{self, At, Stage, Twice};
 use crate::case::{spec::DensityMethod, spec::Integrator, Case};
@@ -87,17 +88,6 @@ struct SubsetBound {
     normal: Option<[PairBindings; 2]>,
 }
 
-/// Why a batch of flow steps ended.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BatchEnd {
-    /// the clock reached the target time
-    Target,
-    /// the neighbour lists must be rebuilt before the next step
-    Rebuild,
-    /// the batch's steps ran out
-    Steps,
-}
-
 /// A numerical failure found on the GPU (a value not a finite number): the particle's index
 /// in the input order.
 #[derive(Debug, Clone, Copy)]
@@ -136,13 +126,8 @@ pub struct FlowSolver {
     b: Option<Bound>,
     sb: Option<SubsetBound>,
     staging: Staging,
-    /// steps per submission, adapted to the last step size and to how long lists last
-    batch: u32,
-    /// the clock's flow step count when the last batch ended (to count a batch's steps)
-    steps_read: u32,
-    /// flow steps since the last neighbour rebuild, and how many the last lists lasted
-    since_rebuild: u32,
-    list_life: u32,
+    /// steps per submission (batch.rs)
+    batch: BatchPlan,
     /// particles that left the domain in the last batch (removed, booked as outflow, dropped
     /// from the index lists by `run`)
     pub outflows: u32,
@@ -151,9 +136,6 @@ pub struct FlowSolver {
 }
 
 const SIM_BYTES: u64 = std::mem::size_of::<SimState>() as u64;
-
-/// The most flow steps recorded in one submission.
-const MAX_BATCH: u32 = 64;
 
 impl FlowSolver {
     pub fn new(gpu: &Gpu, case: &Case, n: u32) -> FlowSolver {
@@ -217,10 +199,7 @@ impl FlowSolver {
             b: None,
             sb: None,
             staging: Staging::new(gpu, 32 + SIM_BYTES),
-            batch: 4,
-            steps_read: 0,
-            since_rebuild: 0,
-            list_life: MAX_BATCH,
+            batch: BatchPlan::default(),
             outflows: 0,
             peak_speed: 0.0,
         }
@@ -363,35 +342,8 @@ impl FlowSolver {
         rec.copy(&inp.st.pos, &self.pos_build, self.n as u64 * 16);
         rec.clear(&self.flags);
         rec.submit();
-        self.since_rebuild = 0;
+        self.batch.rebuilt();
         self.phases_changed(inp);
-    }
-
-    /// Sizes the next batch: aimed at the target with the current step size, and no longer
-    /// than the lists are expected to last (as long as the last ones did). The steps a batch
-    /// records past its halt still run, each kernel returning at once, and on lavapipe such an
-    /// empty dispatch costs about 0.1 ms: a small dam break whose lists last 8 steps ran 6.8
-    /// steps' dispatches for each step it took with batches of 64.
-    fn plan_next_batch(&mut self, sim: &SimState, target: f64, recorded: u32, end: BatchEnd) {
-        let done = sim.flow_steps.saturating_sub(self.steps_read).min(recorded);
-        self.steps_read = sim.flow_steps;
-        self.since_rebuild += done;
-        if end == BatchEnd::Rebuild {
-            // the caller rebuilds the lists before the next batch
-            self.list_life = self.since_rebuild.max(1);
-            self.since_rebuild = 0;
-        }
-        let mut next = MAX_BATCH;
-        if sim.dt_flow > 0.0 {
-            let left = ((target - sim.time as f64) / sim.dt_flow as f64).ceil();
-            next = left.clamp(1.0, MAX_BATCH as f64) as u32;
-        }
-        let life_left = match self.list_life.checked_sub(self.since_rebuild) {
-            Some(l) if l > 0 => l,
-            // the lists outlived the estimate: go on in quarters of it
-            _ => self.list_life.div_ceil(4),
-        };
-        self.batch = next.min(life_left).max(1);
     }
 
     /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
@@ -470,7 +422,7 @@ impl FlowSolver {
         // Clear the halt and target flags; a pending rebuild was handled by the caller.
         gpu.queue
             .write_buffer(&self.flags, 0, bytemuck::cast_slice(&[0u32; 8]));
-        let steps = self.batch.min(max_steps).max(1);
+        let steps = self.batch.steps.min(max_steps).max(1);
         let mut rec = Recorder::new(gpu, timer);
         for s in 0..steps {
             self.record_step(&mut rec, s == 0);
@@ -495,7 +447,7 @@ impl FlowSolver {
         } else {
             BatchEnd::Steps
         };
-        self.plan_next_batch(&sim, target, steps, end);
+        self.batch.after_batch(&sim, target, steps, end);
         // Particles that left the domain leave the index lists (a rebuild remakes them anyway).
         if self.outflows > 0 && end != BatchEnd::Rebuild {
             self.phases_changed(inp);
