@@ -35,12 +35,9 @@ pub fn gpu_memory_bytes(case: &Case) -> u64 {
     let radius = case.list_radius();
     let pairs = crate::neighbours::list_entries_per_particle(radius, case.h) as u64;
     let melt = flow && case.spec.flow.physical_melt();
-    let cells: u64 = {
-        let l = case.domain_length();
-        (0..3)
-            .map(|a| (l[a] / radius).floor().max(1.0) as u64)
-            .product()
-    };
+    let cells: u64 = crate::neighbours::cell_dims(case.domain_length(), radius)
+        .iter()
+        .product();
     crate::sizes::total_bytes(n, n * pairs, cells, flow, melt)
 }
 

@@ -31,8 +31,9 @@ fn entry_shift(e: u32) -> vec3<f32> {
     return vec3<f32>(s) * params.length.xyz;
 }
 
-// Neighbour cell `c + d` on one axis: the wrapped coordinate and the image shift (-1, 0, 1), or
-// shift 2 where the cell lies outside a non-periodic domain.
+// Neighbour cell `c + d` on one axis (|d| <= reach <= the axis's cells where it is periodic):
+// the wrapped coordinate and the image shift (-1, 0, 1), or shift 2 where the cell lies outside
+// a non-periodic domain.
 fn neighbour_cell(c: i32, d: i32, n: i32, periodic: bool) -> vec2<i32> {
     let x = c + d;
     if (x < 0) {
@@ -58,13 +59,15 @@ struct Segment {
     code: u32,
 }
 
-// Candidates around cell c come in segments: 9 rows of three x-adjacent cells, each one
-// contiguous range unless x is periodic (then every cell is a segment of its own: 27).
+// Candidates around cell c come in segments: rows of x-adjacent cells, w = 2 reach + 1 of them
+// along y by w along z, each row one contiguous range unless x is periodic (then every cell is
+// a segment of its own: w^3).
 fn segment_count() -> u32 {
+    let w = 2u * params.reach + 1u;
     if (params.periodic.x == 1u) {
-        return 27u;
+        return w * w * w;
     }
-    return 9u;
+    return w * w;
 }
 
 // Segment s of the candidates around cell c; empty (a == b) where it lies outside the domain.
@@ -74,17 +77,19 @@ fn cell_segment(c: vec3<i32>, s: u32) -> Segment {
     out.b = 0u;
     let n = vec3<i32>(params.dims);
     let per = params.periodic.xyz == vec3<u32>(1u);
+    let reach = i32(params.reach);
+    let w = 2u * params.reach + 1u;
     var row = s;
     var sx = 0;
     var xcell = 0;
     if (per.x) {
-        row = s / 3u;
-        let x = neighbour_cell(c.x, i32(s % 3u) - 1, n.x, true);
+        row = s / w;
+        let x = neighbour_cell(c.x, i32(s % w) - reach, n.x, true);
         sx = x.y;
         xcell = x.x;
     }
-    let z = neighbour_cell(c.z, i32(row / 3u) - 1, n.z, per.z);
-    let y = neighbour_cell(c.y, i32(row % 3u) - 1, n.y, per.y);
+    let z = neighbour_cell(c.z, i32(row / w) - reach, n.z, per.z);
+    let y = neighbour_cell(c.y, i32(row % w) - reach, n.y, per.y);
     if (z.y == 2 || y.y == 2) {
         return out;
     }
@@ -93,8 +98,8 @@ fn cell_segment(c: vec3<i32>, s: u32) -> Segment {
         out.a = cell_start[base + u32(xcell)];
         out.b = cell_start[base + u32(xcell) + 1u];
     } else {
-        out.a = cell_start[base + u32(max(c.x - 1, 0))];
-        out.b = cell_start[base + u32(min(c.x + 1, n.x - 1)) + 1u];
+        out.a = cell_start[base + u32(max(c.x - reach, 0))];
+        out.b = cell_start[base + u32(min(c.x + reach, n.x - 1)) + 1u];
     }
     let shift = vec3<i32>(sx, y.y, z.y);
     out.offset = vec3<f32>(shift) * params.length.xyz;

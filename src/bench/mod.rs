@@ -142,10 +142,11 @@ pub fn neighbours(gpu: &Gpu, sizes: &[u64], report: &mut Report, progress: &dyn 
                 p.total_seconds() / 3.0 * 1e3
             ));
         }
-        // The counting pass tests every particle in the 27 cells: about 27 * 2.6^3 / 1.3^3 ... per
-        // particle; report candidates per second from the measured cell occupancy.
+        // The counting pass tests every particle in the (2 reach + 1)^3 cells around a
+        // particle's own; report candidates per second from the measured cell occupancy.
         let cells = nb.grid.cells() as f64;
-        let candidates = (n as f64 * 27.0 * n as f64 / cells) as u64;
+        let scanned = (2 * nb.grid.reach + 1).pow(3) as f64;
+        let candidates = (n as f64 * scanned * n as f64 / cells) as u64;
         report.push("cell sort (count, scan, scatter)", n, 0, sort_t);
         report.push("neighbour list (count + fill)", n, pairs, list_t);
         if let Some(r) = report.rows.last_mut() {

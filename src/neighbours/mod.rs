@@ -8,7 +8,7 @@ pub mod params;
 mod sort;
 pub mod stages;
 
-pub use grid::Grid;
+pub use grid::{cell_dims, Grid};
 pub use list::{Chunk, NeighbourList};
 pub use sort::CellSort;
 

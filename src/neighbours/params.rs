@@ -27,7 +27,8 @@ crate::shared_struct! {
         pub kernel_norm: f32,
         /// 1/h (1/m)
         pub inv_h: f32,
-        pub _pad: u32,
+        /// cells scanned on each side of a particle's own along each axis (Grid::reach)
+        pub reach: u32,
     }
 }
 
@@ -46,7 +47,7 @@ impl Params {
             radius2: (grid.radius * grid.radius) as f32,
             kernel_norm: (1.0 / (PI * h * h * h)) as f32,
             inv_h: (1.0 / h) as f32,
-            _pad: 0,
+            reach: grid.reach,
         }
     }
 }

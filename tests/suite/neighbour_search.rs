@@ -198,8 +198,13 @@ fn particles_spread_over_many_cells() {
 fn particles_exactly_on_cell_faces() {
     let gpu = gpu();
     let mut rng = Rng::new(17);
-    let cell = 0.125; // exact in binary, so faces are exact in f32 too
-                      // Random points with a random subset of their coordinates moved onto the nearest face.
+    // A radius just under two cell edges (the grid's reach) keeps lattice distances off the
+    // radius itself; the edge, 1/16, is exact in binary, so faces are exact in f32 too.
+    let grid = Grid::new([1.0; 3], [false; 3], 0.12).unwrap();
+    assert_eq!(grid.reach, 2);
+    assert_eq!(grid.dims, [16, 16, 16]);
+    let cell = 1.0 / 16.0;
+    // Random points with a random subset of their coordinates moved onto the nearest face.
     let pts: Vec<[f64; 3]> = (0..3000)
         .map(|_| {
             let mask = rng.next_u64();
@@ -213,9 +218,6 @@ fn particles_exactly_on_cell_faces() {
             })
         })
         .collect();
-    // A radius just under the cell edge keeps lattice distances off the radius itself.
-    let grid = Grid::new([1.0; 3], [false; 3], 0.12).unwrap();
-    assert_eq!(grid.dims, [8, 8, 8]);
     check(&gpu, "cell faces", &pts, grid);
 }
 
@@ -226,7 +228,8 @@ fn periodic_axes() {
     let len = [1.0, 0.25, 0.15];
     let radius = 0.12;
     let pts = random_points(&mut rng, 2000, len);
-    // One periodic axis at a time, then all three (y has 2 cells, z one).
+    // One periodic axis at a time, then all three (y has 4 cells, z 2: as few as a periodic
+    // axis may have, so its cells within reach wrap once).
     for periodic in [
         [true, false, false],
         [false, true, false],
