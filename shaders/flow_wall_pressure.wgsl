@@ -6,6 +6,8 @@
 // With the laminar viscous term (VISCOUS) the same average of the velocities gives the no-slip
 // ghost velocity a solid presents to its liquid neighbours (Adami et al. 2012):
 // u_w = 2 u_solid - sum_f u_f W_wf / sum_f W_wf, with u_solid = 0.
+// COMPACT: the moving neighbours come from the wall list (flow_wall_list.wgsl), in the order of
+// the neighbour list, so the sums are the same to the bit; else from the whole neighbour list.
 #import index
 #import cells
 #import chunk
@@ -15,6 +17,7 @@
 #import chunk_entry
 
 override VISCOUS: bool = false;
+override COMPACT: bool = false;
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
@@ -23,6 +26,8 @@ override VISCOUS: bool = false;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
 @group(0) @binding(7) var<storage, read_write> wall_vel: array<vec4<f32>>;
 @group(0) @binding(17) var<storage, read> wall_idx: array<u32>;
+@group(0) @binding(27) var<storage, read> wall_nbr_offset: array<u32>;
+@group(0) @binding(28) var<storage, read> wall_nbr: array<u32>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 fn per_particle(slot: u32) {
@@ -34,9 +39,19 @@ fn per_particle(slot: u32) {
     var sw = 0.0;
     var sp = 0.0;
     var su = vec3<f32>(0.0);
-    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    var span: vec2<u32>;
+    if (COMPACT) {
+        span = vec2<u32>(wall_nbr_offset[slot], wall_nbr_offset[slot + 1u]);
+    } else {
+        span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    }
     for (var k = span.x; k < span.y; k = k + 1u) {
-        let e = nbr_list[k];
+        var e = 0u;
+        if (COMPACT) {
+            e = wall_nbr[k];
+        } else {
+            e = nbr_list[k];
+        }
         let j = entry_index(e);
         let infj = info[j];
         if (!has(infj, MOBILE) || has(infj, REMOVED)) {

@@ -91,6 +91,8 @@ pub const MARK_MOBILE: Array = scan_input("mark mobile", Flow);
 pub const MARK_WALL: Array = scan_input("mark wall", Flow);
 pub const MOBILE_IDX: Array = array("mobile indices", 4, Flow);
 pub const WALL_IDX: Array = array("wall indices", 4, Flow);
+/// offsets of the wall list (flow/wall_list.rs), one a particle and one more (scan input)
+pub const WALL_NBR_OFFSET: Array = scan_input("wall nbr offset", Flow);
 pub const WALL_VEL: Array = array("wall ghost velocity", 16, Melt);
 pub const NORMAL: Array = array("surface normal", 16, Melt);
 
@@ -132,6 +134,7 @@ pub const PER_PARTICLE: &[Array] = &[
     MARK_WALL,
     MOBILE_IDX,
     WALL_IDX,
+    WALL_NBR_OFFSET,
     WALL_VEL,
     NORMAL,
 ];
@@ -146,6 +149,12 @@ pub const PER_PAIR: &[Array] = &[NBR_LIST, HEAT_COEF, HEAT_GEO];
 
 /// One word per grid cell, and one more (the sort's scan input).
 pub const CELL_START: Array = scan_input("cell_start", Always);
+
+/// The wall list's entries (flow/wall_list.rs): the moving neighbours of the solids next to the
+/// melt. It grows with the melt pool, from nothing in a run that starts solid, so the estimate
+/// (which counts a run's first allocations) leaves it out, as it does the neighbour list's
+/// growth.
+pub const WALL_NBR: Array = array("wall nbr", 4, Flow);
 
 impl Array {
     /// Bytes for `n` elements (particles or entries).
@@ -210,7 +219,7 @@ pub fn knows(label: &str) -> bool {
     PER_PARTICLE
         .iter()
         .chain(PER_PAIR)
-        .chain([&CELL_START])
+        .chain([&CELL_START, &WALL_NBR])
         .any(|a| a.label == base)
 }
 

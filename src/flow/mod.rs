@@ -4,6 +4,7 @@ pub mod batch;
 pub mod gpu_types;
 pub mod solver;
 pub mod stages;
+pub mod wall_list;
 
 pub use batch::BatchEnd;
 pub use solver::{FlowFault, FlowInputs, FlowSolver};

@@ -10,6 +10,7 @@
 use super::batch::{BatchEnd, BatchPlan};
 use super::gpu_types::{flow_params, FlowParams};
 use super::stages::{self, At, Stage, Twice};
+use super::wall_list::WallList;
 use crate::case::{spec::DensityMethod, spec::Integrator, Case};
 use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
@@ -54,7 +55,9 @@ struct Kernels {
     eos: Twice,
     density: Twice,
     forces: Twice,
+    /// the wall pressure over the whole neighbour list, and over the wall list
     wall: Twice,
+    wall_compact: Twice,
     /// surface normals, with surface tension only
     normal: Option<Twice>,
     dt: Rc<Kernel>,
@@ -114,6 +117,7 @@ pub struct FlowSolver {
     mark_wall: wgpu::Buffer,
     mobile_idx: wgpu::Buffer,
     wall_idx: wgpu::Buffer,
+    wall_list: WallList,
     scan_kernels: ScanKernels,
     scans: [Scan; 2],
     /// moving particles, and solids next to them
@@ -171,6 +175,7 @@ impl FlowSolver {
             mark_wall,
             mobile_idx: per_particle(&sizes::MOBILE_IDX),
             wall_idx: per_particle(&sizes::WALL_IDX),
+            wall_list: WallList::new(gpu, &scan_kernels, n),
             scan_kernels,
             scans,
             mobile: 0,
@@ -186,6 +191,11 @@ impl FlowSolver {
                     &[("VISCOUS", switch(melt)), ("CAPILLARY", switch(melt))],
                 ),
                 wall: Twice::with(gpu, "flow_wall_pressure", &[("VISCOUS", switch(melt))]),
+                wall_compact: Twice::with(
+                    gpu,
+                    "flow_wall_pressure",
+                    &[("VISCOUS", switch(melt)), ("COMPACT", 1.0)],
+                ),
                 normal: melt.then(|| Twice::new(gpu, "flow_normal")),
                 dt: gpu.kernel("flow_dt", &[]),
                 clock: gpu.kernel("flow_clock", &[]),
@@ -223,6 +233,7 @@ impl FlowSolver {
             ("mobile_idx", (&self.mobile_idx).into()),
             ("wall_idx", (&self.wall_idx).into()),
         ]);
+        pool.extend(self.wall_list.resources());
         pool
     }
 
@@ -290,7 +301,46 @@ impl FlowSolver {
         self.params.mobile = self.mobile;
         self.params.walls = self.walls;
         buffer::write(gpu, &self.params_buf, &[self.params]);
+        self.build_wall_list(inp);
         self.bind_subsets(inp);
+    }
+
+    /// The wall indices where the list is chunked (a subset is split by them), else none.
+    fn wall_indices(&self, inp: FlowInputs) -> Vec<u32> {
+        if inp.nb.list.chunks.len() > 1 {
+            buffer::read(inp.gpu, &self.wall_idx, 0, self.walls as u64)
+        } else {
+            Vec::new()
+        }
+    }
+
+    /// Remakes the wall list for the walls just compacted (wall_list.rs).
+    fn build_wall_list(&mut self, inp: FlowInputs) {
+        let (gpu, nb) = (inp.gpu, inp.nb);
+        let chunked = nb.list.chunks.len() > 1;
+        let walls = self.wall_indices(inp);
+        let bind = |s: &Self, k: &Kernel| {
+            nb.list
+                .bind_pairs_subset(gpu, k, &s.pool(inp), subset(chunked, &walls, s.walls))
+        };
+        let count = bind(self, &self.wall_list.count);
+        let entries =
+            self.wall_list
+                .count_entries(gpu, &self.scan_kernels, &count, self.n, &self.staging);
+        self.wall_list.in_use = self.wall_list.reserve(gpu, entries);
+        if self.wall_list.in_use {
+            let fill = bind(self, &self.wall_list.fill);
+            self.wall_list.fill_entries(gpu, &fill);
+        }
+    }
+
+    /// The wall pressure's pipelines: over the wall list where it is in use.
+    fn wall_kernels(&self) -> &Twice {
+        if self.wall_list.in_use {
+            &self.k.wall_compact
+        } else {
+            &self.k.wall
+        }
     }
 
     fn bind_subsets(&mut self, inp: FlowInputs) {
@@ -301,18 +351,7 @@ impl FlowSolver {
         } else {
             Vec::new()
         };
-        let walls: Vec<u32> = if chunked {
-            buffer::read(gpu, &self.wall_idx, 0, self.walls as u64)
-        } else {
-            Vec::new()
-        };
-        fn subset(chunked: bool, idx: &[u32], n: u32) -> Subset<'_> {
-            if chunked {
-                Subset::Indices(idx)
-            } else {
-                Subset::Len(n)
-            }
-        }
+        let walls = self.wall_indices(inp);
         let pool = self.pool(inp);
         let both = |t: &Twice, idx: &[u32], n: u32| {
             [
@@ -325,7 +364,7 @@ impl FlowSolver {
         self.sb = Some(SubsetBound {
             density: both(&self.k.density, &mobile, self.mobile),
             forces: both(&self.k.forces, &mobile, self.mobile),
-            wall: both(&self.k.wall, &walls, self.walls),
+            wall: both(self.wall_kernels(), &walls, self.walls),
             normal: self
                 .k
                 .normal
@@ -373,7 +412,7 @@ impl FlowSolver {
             }
             Stage::Density(_) => {}
             Stage::Eos(at) => rec.dispatch(k.eos.at(at), &b.eos[half(at)], m),
-            Stage::WallPressure(at) => sb().wall[half(at)].record(rec, k.wall.at(at)),
+            Stage::WallPressure(at) => sb().wall[half(at)].record(rec, self.wall_kernels().at(at)),
             Stage::Normal(at) => {
                 if let (Some(t), Some(nb)) = (&k.normal, &sb().normal) {
                     nb[half(at)].record(rec, t.at(at));
@@ -453,5 +492,13 @@ impl FlowSolver {
             self.phases_changed(inp);
         }
         Ok((end, sim))
+    }
+}
+
+fn subset(chunked: bool, idx: &[u32], n: u32) -> Subset<'_> {
+    if chunked {
+        Subset::Indices(idx)
+    } else {
+        Subset::Len(n)
     }
 }

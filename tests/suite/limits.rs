@@ -1,7 +1,8 @@
 //! Every buffer within the adapter's limits: a weld with heat and flow on a device whose limits
 //! are lowered (EBWELD_LIMITS' form: 32 KiB bindings, 64 KiB buffers) splits its neighbour list
 //! and per-pair arrays into pages, draws its pictures in bands, and gives the same answers as
-//! on the adapter's own limits.
+//! on the adapter's own limits; so does the wall pressure over the whole neighbour list instead
+//! of the wall list (flow/wall_list.rs).
 
 use crate::common;
 use ebweld::gpu::Gpu;
@@ -99,4 +100,15 @@ fn lowered_limits_page_the_lists_and_give_the_same_weld() {
     }
     println!("summary.json equal; {pictures} pictures equal byte for byte");
     assert!(pictures >= 6);
+
+    // The wall pressure over the whole neighbour list (the path where the wall list would not
+    // fit one binding) gives the same weld to the bit.
+    std::env::set_var(ebweld::flow::wall_list::WALL_LIST_ENV, "off");
+    let c = run(&own, &out.join("whole_list"));
+    std::env::remove_var(ebweld::flow::wall_list::WALL_LIST_ENV);
+    assert_eq!(
+        a, c,
+        "answers differ with the wall pressure over the whole list"
+    );
+    println!("the wall pressure over the whole list: summary.json equal");
 }
