@@ -5,7 +5,7 @@
 //! Only the moving particles, and the solids next to them, take part: index lists of both are
 //! compacted on the GPU after every neighbour rebuild and phase change, and every flow kernel
 //! runs over them, so a weld whose melt pool is a few thousand particles of millions pays for
-//! the melt pool.
+//! the melt pool (solver/compaction.rs).
 
 use super::batch::{BatchEnd, BatchPlan};
 use super::gpu_types::{flow_params, FlowParams};
@@ -15,11 +15,13 @@ use crate::case::{spec::DensityMethod, spec::Integrator, Case};
 use crate::gpu::scan::{Scan, ScanKernels};
 use crate::gpu::{buffer, buffer::Staging, Bindings, Gpu, Kernel, Recorder, Res, Timer};
 use crate::heat::HeatSolver;
-use crate::neighbours::list::{PairBindings, Subset};
+use crate::neighbours::list::PairBindings;
 use crate::neighbours::Neighbours;
 use crate::sizes;
 use crate::state::{ParticleState, SimState};
 use std::rc::Rc;
+
+mod compaction;
 
 /// What a flow call reads of the rest of the simulation: the particles, their neighbour lists
 /// and the heat solver's materials, clock and shared resources.
@@ -264,127 +266,6 @@ impl FlowSolver {
         self.sb = None;
     }
 
-    /// Marks which particles move (from their enthalpies), at the start of a run.
-    pub fn init_phases(&mut self, inp: FlowInputs) {
-        self.refresh(inp);
-        let mut rec = Recorder::new(inp.gpu, None);
-        self.run_stages(&mut rec, &[Stage::Phase]);
-        rec.submit();
-        self.phases_changed(inp);
-    }
-
-    /// After a phase change (a heat step) or a rebuild: marks the solids next to the liquid
-    /// and compacts the index lists the flow kernels run over.
-    pub fn phases_changed(&mut self, inp: FlowInputs) {
-        let gpu = inp.gpu;
-        self.refresh(inp);
-        let mut rec = Recorder::new(gpu, None);
-        self.run_stages(&mut rec, stages::COMPACTION);
-        rec.copy_range(
-            &self.mark_mobile,
-            self.n as u64 * 4,
-            self.staging.buffer(),
-            0,
-            4,
-        );
-        rec.copy_range(
-            &self.mark_wall,
-            self.n as u64 * 4,
-            self.staging.buffer(),
-            4,
-            4,
-        );
-        rec.submit();
-        let counts: Vec<u32> = self.staging.read(gpu, 8);
-        self.mobile = counts[0];
-        self.walls = counts[1];
-        self.params.mobile = self.mobile;
-        self.params.walls = self.walls;
-        buffer::write(gpu, &self.params_buf, &[self.params]);
-        self.build_wall_list(inp);
-        self.bind_subsets(inp);
-    }
-
-    /// The wall indices where the list is chunked (a subset is split by them), else none.
-    fn wall_indices(&self, inp: FlowInputs) -> Vec<u32> {
-        if inp.nb.list.chunks.len() > 1 {
-            buffer::read(inp.gpu, &self.wall_idx, 0, self.walls as u64)
-        } else {
-            Vec::new()
-        }
-    }
-
-    /// Remakes the wall list for the walls just compacted (wall_list.rs).
-    fn build_wall_list(&mut self, inp: FlowInputs) {
-        let (gpu, nb) = (inp.gpu, inp.nb);
-        let chunked = nb.list.chunks.len() > 1;
-        let walls = self.wall_indices(inp);
-        let bind = |s: &Self, k: &Kernel| {
-            nb.list
-                .bind_pairs_subset(gpu, k, &s.pool(inp), subset(chunked, &walls, s.walls))
-        };
-        let count = bind(self, &self.wall_list.count);
-        let entries =
-            self.wall_list
-                .count_entries(gpu, &self.scan_kernels, &count, self.n, &self.staging);
-        self.wall_list.in_use = self.wall_list.reserve(gpu, entries);
-        if self.wall_list.in_use {
-            let fill = bind(self, &self.wall_list.fill);
-            self.wall_list.fill_entries(gpu, &fill);
-        }
-    }
-
-    /// The wall pressure's pipelines: over the wall list where it is in use.
-    fn wall_kernels(&self) -> &Twice {
-        if self.wall_list.in_use {
-            &self.k.wall_compact
-        } else {
-            &self.k.wall
-        }
-    }
-
-    fn bind_subsets(&mut self, inp: FlowInputs) {
-        let (gpu, nb) = (inp.gpu, inp.nb);
-        let chunked = nb.list.chunks.len() > 1;
-        let mobile: Vec<u32> = if chunked {
-            buffer::read(gpu, &self.mobile_idx, 0, self.mobile as u64)
-        } else {
-            Vec::new()
-        };
-        let walls = self.wall_indices(inp);
-        let pool = self.pool(inp);
-        let both = |t: &Twice, idx: &[u32], n: u32| {
-            [
-                nb.list
-                    .bind_pairs_subset(gpu, t.at(At::Start), &pool, subset(chunked, idx, n)),
-                nb.list
-                    .bind_pairs_subset(gpu, t.at(At::Predicted), &pool, subset(chunked, idx, n)),
-            ]
-        };
-        self.sb = Some(SubsetBound {
-            density: both(&self.k.density, &mobile, self.mobile),
-            forces: both(&self.k.forces, &mobile, self.mobile),
-            wall: both(self.wall_kernels(), &walls, self.walls),
-            normal: self
-                .k
-                .normal
-                .as_ref()
-                .map(|t| both(t, &mobile, self.mobile)),
-        });
-    }
-
-    /// After a neighbour rebuild: positions are the new reference for the skin test; flags
-    /// clear; the index lists are remade for the new particle order.
-    pub fn after_rebuild(&mut self, inp: FlowInputs) {
-        self.refresh(inp);
-        let mut rec = Recorder::new(inp.gpu, None);
-        rec.copy(&inp.st.pos, &self.pos_build, self.n as u64 * 16);
-        rec.clear(&self.flags);
-        rec.submit();
-        self.batch.rebuilt();
-        self.phases_changed(inp);
-    }
-
     /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
     /// `first` step (the state may have changed since: a heat step, a rebuild's reordering),
     /// later steps reuse the rates the last corrector evaluation left in `acc`.
@@ -451,7 +332,8 @@ impl FlowSolver {
         let (gpu, heat) = (inp.gpu, inp.heat);
         self.refresh(inp);
         if self.sb.is_none() {
-            self.bind_subsets(inp);
+            let walls = self.wall_indices(inp);
+            self.bind_subsets(inp, &walls);
         }
         gpu.queue.write_buffer(
             &heat.sim,
@@ -492,13 +374,5 @@ impl FlowSolver {
             self.phases_changed(inp);
         }
         Ok((end, sim))
-    }
-}
-
-fn subset(chunked: bool, idx: &[u32], n: u32) -> Subset<'_> {
-    if chunked {
-        Subset::Indices(idx)
-    } else {
-        Subset::Len(n)
     }
 }

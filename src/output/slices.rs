@@ -160,10 +160,10 @@ impl Sampler {
 
     /// Samples `plane` on a w x h grid, row 0 at v = 0, from the `particles` in the pool.
     /// Every sample scans the particles of the cells within a search radius (the surface view
-    /// marches a column down through them), and the fields vary over the kernel's width, 1.3 dx and more: so samples
-    /// are no closer than a quarter of the spacing `dx`, and the pixels between them are
-    /// interpolated (bilinear in the occupancy, the fields from the corners inside the
-    /// material).
+    /// marches a column down through them), and the fields vary over the kernel's width, 1.3 dx
+    /// and more: so samples are no closer than a quarter of the spacing `dx`, and the pixels
+    /// between them are interpolated (bilinear in the occupancy, the fields from the corners
+    /// inside the material).
     pub fn sample(
         &mut self,
         gpu: &Gpu,
