@@ -77,6 +77,23 @@ fn per_particle(i: u32) {
     if (scale <= 0.0) {
         return;
     }
+    // An axis no neighbour lies along (a planar case's y: every particle in one layer) has no
+    // second moment to correct: A keeps 1 on it and 0 across it, the rest is the plane's system.
+    for (var a = 0u; a < 3u; a = a + 1u) {
+        if (m[7u * a] == 0.0) {
+            for (var q = 0u; q < 6u; q = q + 1u) {
+                if (q == a || (q >= 3u && (a == 0u && q != 5u || a == 1u && q != 4u
+                    || a == 2u && q != 3u))) {
+                    for (var r = 0u; r < 6u; r = r + 1u) {
+                        m[6u * q + r] = 0.0;
+                        m[6u * r + q] = 0.0;
+                    }
+                    m[7u * q] = scale;
+                    rhs[q] = select(0.0, scale, q == a);
+                }
+            }
+        }
+    }
     for (var c = 0u; c < 6u; c = c + 1u) {
         var piv = c;
         for (var r = c + 1u; r < 6u; r = r + 1u) {

@@ -113,7 +113,15 @@ pub fn neighbours(gpu: &Gpu, sizes: &[u64], report: &mut Report, progress: &dyn 
         let pos_b = buffer::storage_init(gpu, "pos", &pos);
         let rho_b = buffer::storage_zeroed(gpu, "density", n * 4);
         let grid = Grid::new([len; 3], [false; 3], 2.0 * h).unwrap();
-        let mut nb = Neighbours::new(gpu, grid, h, n as u32, &pos_b, &[(&pos_b, 4)]);
+        let mut nb = Neighbours::new(
+            gpu,
+            grid,
+            h,
+            crate::sph::kernel::norm(h, None),
+            n as u32,
+            &pos_b,
+            &[(&pos_b, 4)],
+        );
         nb.rebuild(gpu, None);
         let pairs = nb.list.entries;
         let sort_t = best_of(3, || {
@@ -266,7 +274,10 @@ pub fn heat_accuracy(
             progress(&format!(
                 "1D conduction, {res} per diffusion length, dt = {fo} dx^2/alpha"
             ));
-            let c = crate::case::from_str(&erfc_bar::case_text(res, true, "cg", fo), "bar")?;
+            let c = crate::case::from_str(
+                &erfc_bar::case_text(res, erfc_bar::Sides::Periodic, "cg", fo),
+                "bar",
+            )?;
             let dx = c.dx();
             let t_end = c.spec.numerics.end_time;
             let mut sim = crate::sim::Simulation::new(gpu, c)?;

@@ -83,6 +83,14 @@ impl Case {
     pub fn domain_length(&self) -> [f64; 3] {
         [0, 1, 2].map(|a| self.domain_max[a] - self.domain_min[a])
     }
+    /// A planar case's layer thickness (m): the domain's y extent; None in 3D.
+    pub fn layer(&self) -> Option<f64> {
+        (self.spec.domain.dimensions == 2).then(|| self.domain_length()[1])
+    }
+    /// The kernel's normalisation (1/m^3) for this case's dimensions (crate::sph::kernel::norm).
+    pub fn kernel_norm(&self) -> f64 {
+        crate::sph::kernel::norm(self.h, self.layer())
+    }
     /// Radius of the neighbour search (m): the kernel support 2h, plus the flow's skin where
     /// particles move so that lists last a few steps.
     pub fn list_radius(&self) -> f64 {

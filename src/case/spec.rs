@@ -71,6 +71,13 @@ pub struct Domain {
     /// periodic axes: any of "x", "y", "z"
     #[serde(default)]
     pub periodic: Vec<String>,
+    /// 3, or 2: a plane in x and z, one layer of particles thick in y (the domain's y extent)
+    #[serde(default = "three")]
+    pub dimensions: u32,
+}
+
+fn three() -> u32 {
+    3
 }
 
 /// A material. With `base`, every other key is optional and overrides the base's value.

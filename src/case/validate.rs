@@ -299,6 +299,58 @@ fn within_domain(c: &mut Checker, key: &str, b: &spec::BodySpec, d: &spec::Domai
     }
 }
 
+/// `domain.dimensions`: 3, or 2 for a plane in x and z one layer thick in y. A planar case's
+/// domain is one spacing thick in y, every body spans it (one layer), y is not periodic (its
+/// images would stand a spacing apart, the quasi-2D slab's 3D kernel) and there is no beam (the
+/// cone is a 3D source).
+fn check_dimensions(c: &mut Checker, spec: &CaseFile, periodic: [bool; 3], sized: bool) {
+    let d = &spec.domain;
+    match d.dimensions {
+        3 => return,
+        2 => {}
+        k => {
+            c.fail("domain.dimensions", format!("must be 2 or 3, got {k}"));
+            return;
+        }
+    }
+    let dx = spec.numerics.dx;
+    let thick = d.max[1] - d.min[1];
+    if periodic[1] {
+        c.fail(
+            "domain.periodic",
+            "a planar case (dimensions = 2) is one layer thick in y: y cannot be periodic",
+        );
+    }
+    if sized && !(thick >= 0.5 * dx && thick < 1.5 * dx) {
+        c.fail(
+            "domain.max",
+            format!(
+                "a planar case (dimensions = 2) is one layer thick in y: the domain's y extent \
+                 must be one spacing ({dx} m), got {thick} m"
+            ),
+        );
+    }
+    let tol = 1e-9 * thick.abs();
+    for (i, b) in spec.bodies.iter().enumerate() {
+        if (b.min[1] - d.min[1]).abs() > tol || (b.max[1] - d.max[1]).abs() > tol {
+            c.fail(
+                format!("body[{i}]"),
+                format!(
+                    "in a planar case (dimensions = 2) every body spans the domain's layer in \
+                     y, [{}, {}]; got [{}, {}]",
+                    d.min[1], d.max[1], b.min[1], b.max[1]
+                ),
+            );
+        }
+    }
+    if spec.beam.is_some() {
+        c.fail(
+            "beam",
+            "a planar case (dimensions = 2) has no beam: the cone is a 3D source",
+        );
+    }
+}
+
 /// A body's lattice: particles along each axis and their spacing, the nearest to dx that fills
 /// it; a body thinner than dx is an error.
 fn lattice(
@@ -470,6 +522,7 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     }
     let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
     check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
+    check_dimensions(&mut c, &spec, periodic, domain_ok && n.dx.is_finite());
     super::validate_material::check_melt_properties(&mut c, &spec, &bodies, &materials);
 
     if !c.errors.is_empty() {

@@ -56,7 +56,7 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
     }
     let l = c.domain_length();
     println!(
-        "  domain: {:.4} x {:.4} x {:.4} mm, periodic: {}",
+        "  domain: {:.4} x {:.4} x {:.4} mm, periodic: {}{}",
         l[0] * 1e3,
         l[1] * 1e3,
         l[2] * 1e3,
@@ -64,6 +64,11 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             "none".to_owned()
         } else {
             c.spec.domain.periodic.join(", ")
+        },
+        if c.layer().is_some() {
+            ", planar (2D: one layer in y, the 2D kernel)"
+        } else {
+            ""
         }
     );
     println!(

@@ -31,11 +31,12 @@ impl Neighbours {
         gpu: &Gpu,
         grid: Grid,
         h: f64,
+        kernel_norm: f64,
         n: u32,
         pos: &wgpu::Buffer,
         arrays: &[(&wgpu::Buffer, u32)],
     ) -> Neighbours {
-        let params = Params::new(n, &grid, h);
+        let params = Params::new(n, &grid, h, kernel_norm);
         let params_buf = buffer::uniform(gpu, "params", &params);
         let sort = CellSort::new(gpu, &params_buf, n, grid.cells(), pos, arrays);
         let expected = expected_neighbours(&grid, h);

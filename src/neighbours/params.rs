@@ -1,7 +1,6 @@
 //! `Params`, the uniform block every particle kernel reads (declared here for Rust and WGSL).
 
 use super::Grid;
-use std::f64::consts::PI;
 
 crate::shared_struct! {
     pub struct Params as "Params" {
@@ -23,7 +22,7 @@ crate::shared_struct! {
         pub h: f32,
         /// neighbour search radius squared (m^2)
         pub radius2: f32,
-        /// kernel normalisation 1/(pi h^3) (1/m^3)
+        /// kernel normalisation (1/m^3): 1/(pi h^3) in 3D (crate::sph::kernel::norm)
         pub kernel_norm: f32,
         /// 1/h (1/m)
         pub inv_h: f32,
@@ -33,7 +32,8 @@ crate::shared_struct! {
 }
 
 impl Params {
-    pub fn new(particles: u32, grid: &Grid, h: f64) -> Params {
+    /// `kernel_norm`: crate::sph::kernel::norm for the case's dimensions.
+    pub fn new(particles: u32, grid: &Grid, h: f64, kernel_norm: f64) -> Params {
         let p = |b: bool| b as u32;
         Params {
             dims: grid.dims,
@@ -45,7 +45,7 @@ impl Params {
             inv_cell: [0, 1, 2].map(|a| (grid.dims[a] as f64 / grid.length[a]) as f32),
             h: h as f32,
             radius2: (grid.radius * grid.radius) as f32,
-            kernel_norm: (1.0 / (PI * h * h * h)) as f32,
+            kernel_norm: kernel_norm as f32,
             inv_h: (1.0 / h) as f32,
             reach: grid.reach,
         }

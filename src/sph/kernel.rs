@@ -3,10 +3,21 @@
 
 use std::f64::consts::PI;
 
+/// The spline's normalisation (1/m^3): 1/(pi h^3) in 3D; in a planar case one layer `layer`
+/// thick, the 2D normalisation 10/(7 pi h^2) over the layer's thickness. Masses and volumes stay
+/// those of 3D cells (m = rho V, V = dx^2 layer), so every kernel sum over the layer is the 2D sum
+/// and the density, gradients and Laplacians need nothing else.
+pub fn norm(h: f64, layer: Option<f64>) -> f64 {
+    match layer {
+        None => 1.0 / (PI * h * h * h),
+        Some(t) => 10.0 / (7.0 * PI * h * h * t),
+    }
+}
+
 /// W(r, h), support 2h, normalised in 3D.
 pub fn w(r: f64, h: f64) -> f64 {
     let q = r / h;
-    let s = 1.0 / (PI * h * h * h);
+    let s = norm(h, None);
     if q < 1.0 {
         s * (1.0 - 1.5 * q * q + 0.75 * q * q * q)
     } else if q < 2.0 {
@@ -60,6 +71,23 @@ mod tests {
                 4.0 * PI * r * r * w(r, h) * dr
             })
             .sum();
+        assert!((s - 1.0).abs() < 1e-8, "integral {s}");
+    }
+    /// In the plane the kernel over a layer t thick integrates to one over the plane times t:
+    /// a particle of volume dx^2 t sums to its density.
+    #[test]
+    fn planar_kernel_integrates_to_one_over_the_layer() {
+        let (h, t) = (0.8, 0.3);
+        let n = 200_000;
+        let dr = 2.0 * h / n as f64;
+        let s: f64 = (0..n)
+            .map(|i| {
+                let r = (i as f64 + 0.5) * dr;
+                let planar = norm(h, Some(t)) * w(r, h) / norm(h, None);
+                2.0 * PI * r * planar * t * dr
+            })
+            .sum();
+        println!("planar kernel integral over the layer {s}");
         assert!((s - 1.0).abs() < 1e-8, "integral {s}");
     }
     #[test]

@@ -1,5 +1,5 @@
 //! The dam break of Martin and Moyce (1952): a water column of width a and height 2a released
-//! onto a dry floor, in a slab periodic in y (quasi-2D). Its surge front against the
+//! onto a dry floor, in the plane (`domain.dimensions = 2`). Its surge front against the
 //! experiment, used by the tests and the benchmark.
 
 /// The case: column `a` wide and `2a` high at the left wall of a tank 5a long, `per_width`

@@ -17,10 +17,23 @@ pub fn end_time() -> f64 {
     DIFFUSION_LENGTH * DIFFUSION_LENGTH / ALPHA
 }
 
-/// Case text: `per_length` particles per diffusion length, periodic or free side faces, the
+/// The bar's side faces.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sides {
+    /// a 3D bar 4 x 4 spacings across, periodic in y and z
+    Periodic,
+    /// the same with free (adiabatic) side faces
+    Free,
+    /// in the plane (`domain.dimensions = 2`): one layer in y, 4 spacings periodic in z
+    Planar,
+    /// the same with free side faces in z
+    PlanarFree,
+}
+
+/// Case text: `per_length` particles per diffusion length, the side faces, the
 /// solver ("cg" or "jacobi"), the step as a diffusion number dt alpha / dx^2 (a fixed step, so
 /// that the spatial order is measured with the time error following dx^2).
-pub fn case_text(per_length: u32, periodic: bool, solver: &str, diffusion_number: f64) -> String {
+pub fn case_text(per_length: u32, sides: Sides, solver: &str, diffusion_number: f64) -> String {
     let dx = DIFFUSION_LENGTH / per_length as f64;
     // erfc(x / 2) at x = 6 diffusion lengths is 2e-5: the adiabatic far end is as good as an
     // infinite bar at the errors measured here (at 5 lengths, 4e-4, it is not: the error at
@@ -28,22 +41,28 @@ pub fn case_text(per_length: u32, periodic: bool, solver: &str, diffusion_number
     let len = 6.0 * DIFFUSION_LENGTH;
     let side = 4.0 * dx;
     let wall = 4.0 * dx;
-    let periodic = if periodic { r#"["y", "z"]"# } else { "[]" };
+    let (periodic, across, dimensions) = match sides {
+        Sides::Periodic => (r#"["y", "z"]"#, side, 3),
+        Sides::Free => ("[]", side, 3),
+        Sides::Planar => (r#"["z"]"#, dx, 2),
+        Sides::PlanarFree => ("[]", dx, 2),
+    };
     format!(
         r#"
 title = "1D conduction from a face held at {T_WALL} K"
 
 [domain]
 min = [{xmin}, 0.0, 0.0]
-max = [{len}, {side}, {side}]
+max = [{len}, {across}, {side}]
 periodic = {periodic}
+dimensions = {dimensions}
 
 {material}
 
 [[body]]
 name = "wall"
 min = [{xmin}, 0.0, 0.0]
-max = [0.0, {side}, {side}]
+max = [0.0, {across}, {side}]
 material = "bar"
 initial_temperature = {T_WALL}
 fixed_temperature = {T_WALL}
@@ -51,7 +70,7 @@ fixed_temperature = {T_WALL}
 [[body]]
 name = "bar"
 min = [0.0, 0.0, 0.0]
-max = [{len}, {side}, {side}]
+max = [{len}, {across}, {side}]
 material = "bar"
 initial_temperature = {T_INITIAL}
 

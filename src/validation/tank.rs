@@ -1,6 +1,9 @@
 //! A water column in a rigid tank: the flow validation cases (hydrostatic tank, dam break).
-//! Quasi-2D: a slab three spacings thick, periodic in y; floor and side walls three spacings
-//! thick, of the same water material so that wall particles have the fluid's mass.
+//! Planar (`domain.dimensions = 2`): one layer of particles in y, the 2D kernel; floor and side
+//! walls three spacings thick, of the same water material so that wall particles have the
+//! fluid's mass. (Until 2026-12-21 a slab three spacings thick, periodic in y, with the 3D
+//! kernel: about 100 list entries a particle against 27 in the plane, on three times the
+//! particles.)
 
 /// A tank `length` long inside and `height` tall, the water column `column` = (width, height)
 /// standing at its left wall; flow only, spacing `dx`, for `end` seconds. `flow` is appended
@@ -15,7 +18,7 @@ pub fn case_text(
     flow: &str,
 ) -> String {
     use super::materials::{flow_only, water_body, WATER};
-    let (mw, lw, slab) = (-3.0 * dx, length + 3.0 * dx, 3.0 * dx);
+    let (mw, lw, slab) = (-3.0 * dx, length + 3.0 * dx, dx);
     let bodies = [
         water_body("water", [0.0, 0.0, 0.0], [column.0, slab, column.1], false),
         water_body("floor", [mw, 0.0, mw], [lw, slab, 0.0], true),
@@ -30,7 +33,7 @@ title = "{title}"
 [domain]
 min = [{mw}, 0.0, {mw}]
 max = [{lw}, {slab}, {height}]
-periodic = ["y"]
+dimensions = 2
 
 {WATER}
 

@@ -32,8 +32,12 @@ impl<'a> FusionField<'a> {
                 s.peak_enthalpy[i] - (m.h_melt_start() + 0.5 * m.latent_heat_fusion)
             })
             .collect();
-        let volume = (0..s.len()).map(|i| s.mass[i] / s.density[i]).collect();
         let h = case.h;
+        // kernel::w is normalised in 3D; a planar case's kernel sums carry its own normalisation.
+        let norm = case.kernel_norm() / kernel::norm(h, None);
+        let volume = (0..s.len())
+            .map(|i| norm * s.mass[i] / s.density[i])
+            .collect();
         let mut cells: HashMap<[i64; 3], Vec<usize>> = HashMap::new();
         for i in 0..s.len() {
             if !s.removed(i) {

@@ -1,11 +1,11 @@
 //! 1D transient conduction against the erfc solution: a bar whose end face is held at a fixed
-//! temperature, periodic (or free) side faces, constant properties.
+//! temperature, periodic (or free) side faces, constant properties; in 3D and in the plane.
 
 use crate::common;
 
 use ebweld::case;
 use ebweld::sim::Simulation;
-use ebweld::validation::erfc_bar;
+use ebweld::validation::erfc_bar::{self, Sides};
 
 struct Outcome {
     error: f64,
@@ -17,14 +17,14 @@ struct Outcome {
     balance: f64,
 }
 
-fn run_bar(per_length: u32, periodic: bool, solver: &str) -> Outcome {
-    run_bar_with(&erfc_bar::case_text(per_length, periodic, solver, 1.0))
+fn run_bar(per_length: u32, sides: Sides, solver: &str) -> Outcome {
+    run_bar_with(&erfc_bar::case_text(per_length, sides, solver, 1.0))
 }
 
-/// The periodic bar at 20 particles per diffusion length with a fixed step of `diffusion_number`
+/// The bar in the plane at 20 particles per diffusion length with a fixed step of `diffusion_number`
 /// dx^2 / alpha under the time scheme `scheme` ("backward_euler" or "bdf2").
 fn run_bar_stepped(diffusion_number: f64, scheme: &str) -> Outcome {
-    let text = erfc_bar::case_text(20, true, "cg", diffusion_number);
+    let text = erfc_bar::case_text(20, Sides::Planar, "cg", diffusion_number);
     // [numerics] is the text's last table.
     run_bar_with(&format!("{text}time_scheme = \"{scheme}\"\n"))
 }
@@ -49,13 +49,15 @@ fn run_bar_with(text: &str) -> Outcome {
     }
 }
 
+/// In the plane (one layer in y, periodic in z): the same operator as in 3D with the 2D kernel
+/// (and a quarter of the particles with a third of the neighbours each); the 3D bars are below.
 #[test]
-fn periodic_bar_matches_erfc_with_second_order() {
+fn planar_bar_matches_erfc_with_second_order() {
     let mut errs = Vec::new();
     for &n in &[10u32, 20, 40] {
-        let o = run_bar(n, true, "cg");
+        let o = run_bar(n, Sides::Planar, "cg");
         println!(
-            "periodic bar, {n} particles per diffusion length: relative L2 error {:.3e} ({} steps, {} CG iterations, {:.2} s)",
+            "bar in the plane, {n} particles per diffusion length: relative L2 error {:.3e} ({} steps, {} CG iterations, {:.2} s)",
             o.error, o.steps, o.iterations, o.wall
         );
         errs.push(o.error);
@@ -72,31 +74,39 @@ fn periodic_bar_matches_erfc_with_second_order() {
     }
 }
 
+/// Free side faces (the free-surface correction of the Laplacian at work) against periodic
+/// ones, in 3D and in the plane (where the correction solves the plane's moments only).
 #[test]
 fn free_side_faces_match_erfc_as_well_as_periodic_ones() {
-    let periodic = run_bar(20, true, "cg");
-    let free = run_bar(20, false, "cg");
-    println!(
-        "20 particles per diffusion length: periodic bar error {:.3e}, free-faced bar error {:.3e}",
-        periodic.error, free.error
-    );
-    assert!(
-        free.error <= 0.01,
-        "free-faced bar error {:.3e}",
-        free.error
-    );
-    assert!(
-        free.error <= 1.25 * periodic.error,
-        "free faces {:.3e} vs periodic {:.3e}",
-        free.error,
-        periodic.error
-    );
+    for (label, periodic_sides, free_sides) in [
+        ("3D", Sides::Periodic, Sides::Free),
+        ("planar", Sides::Planar, Sides::PlanarFree),
+    ] {
+        let periodic = run_bar(20, periodic_sides, "cg");
+        let free = run_bar(20, free_sides, "cg");
+        println!(
+            "{label}, 20 particles per diffusion length: periodic bar error {:.3e}, free-faced bar \
+             error {:.3e}",
+            periodic.error, free.error
+        );
+        assert!(
+            free.error <= 0.01,
+            "{label} free-faced bar error {:.3e}",
+            free.error
+        );
+        assert!(
+            free.error <= 1.25 * periodic.error,
+            "{label} free faces {:.3e} vs periodic {:.3e}",
+            free.error,
+            periodic.error
+        );
+    }
 }
 
 #[test]
 fn jacobi_and_cg_agree_and_cg_needs_fewer_iterations() {
-    let cg = run_bar(10, true, "cg");
-    let jacobi = run_bar(10, true, "jacobi");
+    let cg = run_bar(10, Sides::Periodic, "cg");
+    let jacobi = run_bar(10, Sides::Periodic, "jacobi");
     let diff = cg
         .profile
         .iter()

@@ -107,7 +107,15 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
     let pos_b = buffer::storage_init(gpu, "pos", &pos);
     let id_b = buffer::storage_init(gpu, "id", &ids);
     let h = grid.radius / 2.0;
-    let mut nb = Neighbours::new(gpu, grid.clone(), h, n, &pos_b, &[(&pos_b, 4), (&id_b, 1)]);
+    let mut nb = Neighbours::new(
+        gpu,
+        grid.clone(),
+        h,
+        ebweld::sph::kernel::norm(h, None),
+        n,
+        &pos_b,
+        &[(&pos_b, 4), (&id_b, 1)],
+    );
     nb.rebuild(gpu, None);
     let ids: Vec<u32> = buffer::read(gpu, &id_b, 0, n as u64);
     let offsets: Vec<u32> = buffer::read(gpu, &nb.list.offsets, 0, n as u64 + 1);
