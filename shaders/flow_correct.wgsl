@@ -8,6 +8,8 @@
 // domain is an outflow (spatter, or melt running out of an open side): it stays where it
 // crossed the boundary, removed, and the run books its mass and energy (Simulation::audit).
 // One that moved more than half the list's skin since the lists were built asks for a rebuild.
+// With the density by continuity the pressure and sound speed at the new state follow here, so
+// the next step's rates need no flow_eos.wgsl.
 #import index
 #import params
 #import heat
@@ -19,6 +21,7 @@
 @group(0) @binding(1) var<storage, read_write> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read_write> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read_write> info: array<u32>;
+@group(0) @binding(4) var<storage, read_write> pc: array<vec2<f32>>;
 @group(0) @binding(5) var<storage, read_write> rho_ref: array<f32>;
 @group(0) @binding(7) var<storage, read> thermal: array<vec4<f32>>;
 @group(0) @binding(6) var<storage, read> acc: array<vec4<f32>>;
@@ -65,8 +68,13 @@ fn per_particle(i: u32) {
     vel[i] = vec4<f32>(u, rho);
     pos[i] = vec4<f32>(p, pos0[i].w);
     let th = thermal[i];
-    let goal = reference_density(materials[material_of(info[i])], th.x, th.w);
-    rho_ref[i] = rho_ref[i] + (goal - rho_ref[i]) * min(dt / flow.relax_time, 1.0);
+    let mat = materials[material_of(info[i])];
+    let goal = reference_density(mat, th.x, th.w);
+    let reference = rho_ref[i] + (goal - rho_ref[i]) * min(dt / flow.relax_time, 1.0);
+    rho_ref[i] = reference;
+    if (flow.summation == 0u) {
+        pc[i] = equation_of_state(mat, rho, th.x, reference, true);
+    }
     let ok = finite(p.x) && finite(p.y) && finite(p.z) && finite(u.x) && finite(u.y)
         && finite(u.z) && finite(rho) && rho > 0.0;
     if (!ok) {

@@ -269,11 +269,22 @@ impl FlowSolver {
     /// One flow step. Heun evaluates the rates at the step's start; Verlet only at a batch's
     /// `first` step (the state may have changed since: a heat step, a rebuild's reordering),
     /// later steps reuse the rates the last corrector evaluation left in `acc`.
+    /// By continuity the predictor and the corrector leave the pressures at the states they
+    /// make, so only a batch's first step runs the equation of state of its own.
     fn record_step(&self, rec: &mut Recorder, first: bool) {
+        let continuity = !self.summation;
         if first || !self.verlet {
-            self.run_stages(rec, stages::RATES);
+            if first || !continuity {
+                self.run_stages(rec, stages::RATES);
+            } else {
+                self.run_stages(rec, stages::RATES_AFTER_CORRECT);
+            }
         }
-        self.run_stages(rec, stages::ADVANCE);
+        if continuity {
+            self.run_stages(rec, stages::ADVANCE_CONTINUITY);
+        } else {
+            self.run_stages(rec, stages::ADVANCE);
+        }
     }
 
     /// Records `list`, each stage under its name (the profile's rows).

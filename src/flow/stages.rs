@@ -9,6 +9,9 @@
 //! Heun step:             RATES (at the start) then ADVANCE
 //! Verlet step:           the same at a batch's first step, else ADVANCE only (the rates of
 //!                        the last step's end carry over)
+//! density by continuity: RATES at a batch's first step, else RATES_AFTER_CORRECT, then
+//!                        ADVANCE_CONTINUITY (predictor and corrector evaluate the equation
+//!                        of state: two dispatches less a Heun step)
 //! after a phase change:  COMPACTION (which particles move, which solids touch them)
 //! ```
 
@@ -89,6 +92,13 @@ pub const RATES: &[Stage] = &[
     Stage::Normal(At::Start),
     Stage::Forces(At::Start),
 ];
+/// The rates at a step's start when the last corrector left the pressures (density by
+/// continuity: flow_correct.wgsl evaluates the equation of state).
+pub const RATES_AFTER_CORRECT: &[Stage] = &[
+    Stage::WallPressure(At::Start),
+    Stage::Normal(At::Start),
+    Stage::Forces(At::Start),
+];
 /// The step from its start's rates: size, clock, predictor, the rates there, corrector.
 pub const ADVANCE: &[Stage] = &[
     Stage::Dt,
@@ -96,6 +106,16 @@ pub const ADVANCE: &[Stage] = &[
     Stage::Predict,
     Stage::Density(At::Predicted),
     Stage::Eos(At::Predicted),
+    Stage::WallPressure(At::Predicted),
+    Stage::Normal(At::Predicted),
+    Stage::Forces(At::Predicted),
+    Stage::Correct,
+];
+/// The same by continuity: the predictor evaluates the equation of state.
+pub const ADVANCE_CONTINUITY: &[Stage] = &[
+    Stage::Dt,
+    Stage::Clock,
+    Stage::Predict,
     Stage::WallPressure(At::Predicted),
     Stage::Normal(At::Predicted),
     Stage::Forces(At::Predicted),
