@@ -5,12 +5,13 @@
 use super::materials::test_liquid;
 
 /// Plane Poiseuille flow: liquid between two rigid walls at x = +-`half_width`, driven down
-/// by gravity, periodic in y and z, `per_width` particles across the channel, from rest for
+/// by gravity, in the plane x-z (`dimensions = 2`) and periodic in z, `per_width` particles
+/// across the channel, from rest for
 /// `end` seconds. Its steady profile is u_z(x) = -g (L^2 - x^2) / (2 nu).
 pub fn poiseuille_case(half_width: f64, per_width: u32, viscosity: f64, end: f64) -> String {
     let dx = 2.0 * half_width / per_width as f64;
     let wall = 3.0 * dx;
-    let (l, y, z) = (half_width, 3.0 * dx, 6.0 * dx);
+    let (l, y, z) = (half_width, dx, 6.0 * dx);
     let nu = viscosity / 1000.0;
     let u_max = crate::estimate::GRAVITY * l * l / (2.0 * nu);
     format!(
@@ -19,7 +20,8 @@ title = "plane Poiseuille flow, {per_width} particles across"
 [domain]
 min = [{mw}, 0.0, 0.0]
 max = [{pw}, {y}, {z}]
-periodic = ["y", "z"]
+periodic = ["z"]
+dimensions = 2
 
 {liquid}
 

@@ -6,11 +6,12 @@
 //! undisturbed gas inside the head xi = -c.
 
 /// The slab: gas of density `rho0` (kg/m^3) over |x| <= `half`, `per_half` particles across
-/// each half, periodic in y and z, its isothermal sound speed `c` (m/s), in a domain three
+/// each half, in the plane x-z (`dimensions = 2`) and periodic in z, its isothermal sound
+/// speed `c` (m/s), in a domain three
 /// times as wide, for `end` seconds. No gravity, no conduction.
 pub fn slab_case(half: f64, per_half: u32, rho0: f64, c: f64, end: f64) -> String {
     let dx = half / per_half as f64;
-    let (y, z) = (3.0 * dx, 3.0 * dx);
+    let (y, z) = (dx, 3.0 * dx);
     // T above boiling makes it vapour; the molar mass sets R_s T = c^2.
     let t = 1000.0;
     let molar_mass = crate::case::material::GAS_CONSTANT * t / (c * c);
@@ -20,7 +21,8 @@ title = "gas slab expanding into vacuum, {per_half} particles per half"
 [domain]
 min = [{d0}, 0.0, 0.0]
 max = [{d1}, {y}, {z}]
-periodic = ["y", "z"]
+periodic = ["z"]
+dimensions = 2
 
 [materials.gas]
 solid_density = {rho0}

@@ -7,14 +7,15 @@ use ebweld::sim::Simulation;
 
 fn drop_case() -> String {
     let dx = 0.001;
-    let y = 3.0 * dx;
+    // In the plane: one layer in y.
+    let y = dx;
     format!(
         r#"
 title = "freezing drop"
 [domain]
 min = [-0.02, 0.0, -0.004]
 max = [0.02, {y}, 0.015]
-periodic = ["y"]
+dimensions = 2
 {mat}
 [[body]]
 name = "drop"

@@ -78,19 +78,44 @@ fn laplace_pressure_of_a_drop_at_rest() {
     // 12 spacings across the radius (at 8 the error is +7.6%: the face's curvature is taken
     // from the outer two layers, 1.3 spacings thick).
     let dx = r / 12.0;
-    // Four damping times of the l = 2 mode, rho R^2 / (5 mu): the drop's start from a lattice
-    // has rung down.
-    let end = 4.0 * 1000.0 * r * r / (5.0 * mu);
+    // The interior pressure rings: the drop's start from a lattice sets off a breathing mode
+    // (period about 3 ms) that decays over about 15 ms, and the shape's l = 2 mode damps in
+    // rho R^2 / (5 mu) = 10 ms. A snapshot at 4 damping times (-4.0%, the test until
+    // 2026-12-21) sampled that ringing (+19% at 3.5, -1.5% at 3.6 damping times). So the
+    // pressure is averaged over the second and third damping times, 80 samples, 27 a period.
+    let damping = 1000.0 * r * r / (5.0 * mu);
+    let end = 3.0 * damping;
     let text = melt::drop_case([r; 3], dx, mu, sigma, end);
     let mut sim = Simulation::new(&gpu, case::from_str(&text, "drop.toml").unwrap()).unwrap();
-    sim.advance_to(&gpu, end, None, &mut |_| {}).unwrap();
-    let snap = sim.snapshot(&gpu);
-    let (p, r_eq) = drop_interior(&snap, dx);
+    sim.advance_to(&gpu, damping, None, &mut |_| {}).unwrap();
+    let samples = 80;
+    let mut pressures = Vec::new();
+    let mut r_eq = 0.0;
+    for k in 1..=samples {
+        sim.advance_to(
+            &gpu,
+            damping + (end - damping) * k as f64 / samples as f64,
+            None,
+            &mut |_| {},
+        )
+        .unwrap();
+        let (p, r) = drop_interior(&sim.snapshot(&gpu), dx);
+        pressures.push(p);
+        r_eq = r;
+    }
+    let p = pressures.iter().sum::<f64>() / samples as f64;
+    let (lo, hi) = pressures
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
     let exact = 2.0 * sigma / r_eq;
     let e = (p - exact) / exact;
     println!(
-        "drop at rest, R = {r_eq:.4e} m ({} particles, {} flow steps): inside {p:.2} Pa, Laplace 2 sigma / R = {exact:.2} Pa, error {:+.2}%",
-        snap.len(),
+        "drop at rest, R = {r_eq:.4e} m ({} particles, {} flow steps): inside {p:.2} Pa on \
+         average over the 2nd and 3rd damping times ({lo:.0} to {hi:.0} Pa), Laplace 2 sigma / R \
+         = {exact:.2} Pa, error {:+.2}%",
+        sim.state.n,
         sim.counters.flow_steps,
         100.0 * e
     );
