@@ -31,15 +31,15 @@ impl Neighbours {
         gpu: &Gpu,
         grid: Grid,
         h: f64,
-        kernel_norm: f64,
+        layer: Option<f64>,
         n: u32,
         pos: &wgpu::Buffer,
         arrays: &[(&wgpu::Buffer, u32)],
     ) -> Neighbours {
-        let params = Params::new(n, &grid, h, kernel_norm);
+        let params = Params::new(n, &grid, h, crate::sph::kernel::norm(h, layer));
         let params_buf = buffer::uniform(gpu, "params", &params);
         let sort = CellSort::new(gpu, &params_buf, n, grid.cells(), pos, arrays);
-        let expected = expected_neighbours(&grid, h);
+        let expected = list_entries_per_particle(grid.radius, h, layer.is_some());
         let list = NeighbourList::new(gpu, &params_buf, n, pos, &sort.cell_start, expected);
         Neighbours {
             grid,
@@ -68,16 +68,15 @@ impl Neighbours {
     }
 }
 
-/// Neighbours a particle in a full lattice of spacing h / 1.3 would have, with some margin: the
-/// first guess at the list's size.
-fn expected_neighbours(grid: &Grid, h: f64) -> u32 {
-    list_entries_per_particle(grid.radius, h)
-}
-
 /// The neighbour list's first capacity per particle for a search radius (the list grows when a
-/// build needs more); the memory estimate uses it too.
-pub fn list_entries_per_particle(radius: f64, h: f64) -> u32 {
+/// build needs more): the neighbours of a particle in a full lattice of spacing h / 1.3, in 3D
+/// or in the plane, with some margin. The memory estimate uses it too.
+pub fn list_entries_per_particle(radius: f64, h: f64, planar: bool) -> u32 {
     let dx = h / 1.3;
     let r = radius / dx;
-    (4.2 * r * r * r * 1.1) as u32 + 8
+    if planar {
+        (std::f64::consts::PI * r * r * 1.1) as u32 + 8
+    } else {
+        (4.2 * r * r * r * 1.1) as u32 + 8
+    }
 }

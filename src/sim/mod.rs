@@ -115,15 +115,7 @@ impl Simulation {
         let state = ParticleState::upload(gpu, &case, &set);
         let grid = Grid::new(case.domain_length(), case.periodic, case.list_radius())?;
         let arrays = state.reordered();
-        let mut nb = Neighbours::new(
-            gpu,
-            grid,
-            case.h,
-            case.kernel_norm(),
-            n,
-            &state.pos,
-            &arrays,
-        );
+        let mut nb = Neighbours::new(gpu, grid, case.h, case.layer(), n, &state.pos, &arrays);
         nb.rebuild(gpu, None);
         let mut heat = HeatSolver::new(gpu, &case, n, !flows);
         if case.spec.physics.conduction {

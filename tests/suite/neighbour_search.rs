@@ -111,7 +111,7 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
         gpu,
         grid.clone(),
         h,
-        ebweld::sph::kernel::norm(h, None),
+        None,
         n,
         &pos_b,
         &[(&pos_b, 4), (&id_b, 1)],
