@@ -66,6 +66,23 @@ fn the_valid_base_case_passes() {
     assert_eq!(code, 0, "{err}");
 }
 
+/// Every case shipped in cases/ is valid.
+#[test]
+fn the_shipped_cases_pass() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("cases");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let f = e.unwrap().path();
+        if f.extension().is_some_and(|x| x == "toml") {
+            let (code, err) = check(&f);
+            println!("{}: exit {code}", f.display());
+            assert_eq!(code, 0, "{}: {err}", f.display());
+            n += 1;
+        }
+    }
+    assert!(n >= 5, "expected the shipped cases, found {n}");
+}
+
 #[test]
 fn a_missing_file_is_bad_input_not_a_panic() {
     let (code, err) = check(std::path::Path::new("/nonexistent/case.toml"));
