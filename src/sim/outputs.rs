@@ -100,13 +100,14 @@ impl SeriesRow {
     }
 }
 
-/// The three planes of the pictures, around the bodies with a margin of two spacings: the joint
-/// plane through the beam axis (side), the top layer (top), across the beam (cross).
+/// The planes of the pictures, around the bodies with a margin of two spacings: the joint
+/// plane through the beam axis (side), the top layer (top), across the beam (cross). A planar
+/// case is its side view only: the others would be one spacing wide.
 pub fn planes(
     c: &crate::case::Case,
     beam: Option<&crate::weld::BeamTrack>,
     through: Option<[f64; 3]>,
-) -> [(&'static str, Plane); 3] {
+) -> Vec<(&'static str, Plane)> {
     let dx = c.dx();
     let m = 2.0 * dx;
     let mut lo = [f64::INFINITY; 3];
@@ -156,7 +157,10 @@ pub fn planes(
         u0: lo[1],
         v0: lo[2],
     };
-    [("side", side), ("top", top_plane), ("cross", cross)]
+    if c.layer().is_some() {
+        return vec![("side", side)];
+    }
+    vec![("side", side), ("top", top_plane), ("cross", cross)]
 }
 
 /// Writes side, top, cross and phase pictures into `dir` with file names `<view><suffix>.png`.

@@ -266,6 +266,15 @@ fn a_flow_case_reports_its_sound_speed_and_step() {
         f["sound_speed_m_s"], f["dt_s"]
     );
     assert!(f["sound_speed_m_s"].as_f64().unwrap() > 0.0 && f["dt_s"].as_f64().unwrap() > 0.0);
+    // The dam break is planar: its side view and phases, no views one spacing wide.
+    for (file, drawn) in [
+        ("side.png", true),
+        ("phase.png", true),
+        ("top.png", false),
+        ("cross.png", false),
+    ] {
+        assert_eq!(out.join(file).exists(), drawn, "{file}");
+    }
 }
 
 #[test]
