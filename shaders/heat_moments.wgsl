@@ -31,6 +31,13 @@ fn components(d: vec3<f32>) -> array<f32, 6> {
     return array<f32, 6>(d.x * d.x, d.y * d.y, d.z * d.z, d.x * d.y, d.x * d.z, d.y * d.z);
 }
 
+// Whether component q of (xx, yy, zz, xy, xz, yz) has axis a in it.
+fn involves(q: u32, a: u32) -> bool {
+    var axes = array<vec2<u32>, 6>(vec2<u32>(0u, 0u), vec2<u32>(1u, 1u), vec2<u32>(2u, 2u),
+                                   vec2<u32>(0u, 1u), vec2<u32>(0u, 2u), vec2<u32>(1u, 2u));
+    return axes[q].x == a || axes[q].y == a;
+}
+
 fn per_particle(i: u32) {
     if (!may_have_changed(i)) {
         return;
@@ -82,8 +89,7 @@ fn per_particle(i: u32) {
     for (var a = 0u; a < 3u; a = a + 1u) {
         if (m[7u * a] == 0.0) {
             for (var q = 0u; q < 6u; q = q + 1u) {
-                if (q == a || (q >= 3u && (a == 0u && q != 5u || a == 1u && q != 4u
-                    || a == 2u && q != 3u))) {
+                if (involves(q, a)) {
                     for (var r = 0u; r < 6u; r = r + 1u) {
                         m[6u * q + r] = 0.0;
                         m[6u * r + q] = 0.0;
