@@ -272,19 +272,14 @@ impl FlowSolver {
     /// By continuity the predictor and the corrector leave the pressures at the states they
     /// make, so only a batch's first step runs the equation of state of its own.
     fn record_step(&self, rec: &mut Recorder, first: bool) {
-        let continuity = !self.summation;
         if first || !self.verlet {
-            if first || !continuity {
+            if first || self.summation {
                 self.run_stages(rec, stages::RATES);
             } else {
                 self.run_stages(rec, stages::RATES_AFTER_CORRECT);
             }
         }
-        if continuity {
-            self.run_stages(rec, stages::ADVANCE_CONTINUITY);
-        } else {
-            self.run_stages(rec, stages::ADVANCE);
-        }
+        self.run_stages(rec, stages::ADVANCE);
     }
 
     /// Records `list`, each stage under its name (the profile's rows).
@@ -303,6 +298,8 @@ impl FlowSolver {
                 sb().density[half(at)].record(rec, k.density.at(at))
             }
             Stage::Density(_) => {}
+            // By continuity flow_predict.wgsl evaluates the predicted state's pressures.
+            Stage::Eos(At::Predicted) if !self.summation => {}
             Stage::Eos(at) => rec.dispatch(k.eos.at(at), &b.eos[half(at)], m),
             Stage::WallPressure(at) => sb().wall[half(at)].record(rec, self.wall_kernels().at(at)),
             Stage::Normal(at) => {

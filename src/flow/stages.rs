@@ -9,9 +9,9 @@
 //! Heun step:             RATES (at the start) then ADVANCE
 //! Verlet step:           the same at a batch's first step, else ADVANCE only (the rates of
 //!                        the last step's end carry over)
-//! density by continuity: RATES at a batch's first step, else RATES_AFTER_CORRECT, then
-//!                        ADVANCE_CONTINUITY (predictor and corrector evaluate the equation
-//!                        of state: two dispatches less a Heun step)
+//! density by continuity: RATES at a batch's first step, else RATES_AFTER_CORRECT; in
+//!                        ADVANCE the predictor evaluates the equation of state and its
+//!                        Eos stage is skipped (two dispatches less a Heun step)
 //! after a phase change:  COMPACTION (which particles move, which solids touch them)
 //! ```
 
@@ -106,16 +106,6 @@ pub const ADVANCE: &[Stage] = &[
     Stage::Predict,
     Stage::Density(At::Predicted),
     Stage::Eos(At::Predicted),
-    Stage::WallPressure(At::Predicted),
-    Stage::Normal(At::Predicted),
-    Stage::Forces(At::Predicted),
-    Stage::Correct,
-];
-/// The same by continuity: the predictor evaluates the equation of state.
-pub const ADVANCE_CONTINUITY: &[Stage] = &[
-    Stage::Dt,
-    Stage::Clock,
-    Stage::Predict,
     Stage::WallPressure(At::Predicted),
     Stage::Normal(At::Predicted),
     Stage::Forces(At::Predicted),
