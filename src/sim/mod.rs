@@ -59,6 +59,9 @@ pub struct Counters {
     pub steps: u64,
     pub iterations_total: u64,
     pub iterations_max: u32,
+    /// nonlinear passes over the whole run (a checkpoint from before they were counted: 0)
+    #[serde(default)]
+    pub passes_total: u64,
     pub last_step: StepStats,
     /// length of the last step (s): the heat step, or the flow step the criteria allowed last
     /// when the melt flows
@@ -115,7 +118,16 @@ impl Simulation {
         let state = ParticleState::upload(gpu, &case, &set);
         let grid = Grid::new(case.domain_length(), case.periodic, case.list_radius())?;
         let arrays = state.reordered();
-        let mut nb = Neighbours::new(gpu, grid, case.h, case.layer(), n, &state.pos, &arrays);
+        let mut nb = Neighbours::new(
+            gpu,
+            grid,
+            case.h,
+            case.dx(),
+            case.layer(),
+            n,
+            &state.pos,
+            &arrays,
+        );
         nb.rebuild(gpu, None);
         let mut heat = HeatSolver::new(gpu, &case, n, !flows);
         if case.spec.physics.conduction {
@@ -150,6 +162,7 @@ impl Simulation {
                 steps: 0,
                 iterations_total: 0,
                 iterations_max: 0,
+                passes_total: 0,
                 last_step: StepStats::default(),
                 last_dt: 0.0,
                 heat_steps: 0,
@@ -220,6 +233,7 @@ impl Simulation {
         }
         self.counters.heat_steps += 1;
         self.counters.iterations_total += s.iterations as u64;
+        self.counters.passes_total += s.passes as u64;
         self.counters.iterations_max = self.counters.iterations_max.max(s.iterations);
         self.counters.last_step = s;
         self.guard_heat_step(gpu, &s)?;

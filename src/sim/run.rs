@@ -172,6 +172,7 @@ fn summary_at(
             solver: format!("{:?}", sim.case.spec.numerics.heat_solver).to_lowercase(),
             iterations_total: sim.counters.iterations_total,
             iterations_max: sim.counters.iterations_max,
+            passes_total: sim.counters.passes_total,
             steps: sim.counters.heat_steps,
             dt: sim.counters.time / sim.counters.heat_steps.max(1) as f64,
             time_error: sim.counters.control.summary(),

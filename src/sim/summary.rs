@@ -42,6 +42,8 @@ pub struct HeatSummary {
     pub iterations_total: u64,
     /// most iterations one step took (all its nonlinear passes)
     pub iterations_max: u32,
+    /// nonlinear passes over the whole run (one linear solve each)
+    pub passes_total: u64,
     /// heat steps taken
     pub steps: u64,
     /// mean heat step (s)
@@ -207,8 +209,8 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
         e.absorbed, e.enthalpy_change, e.boundary, e.evaporated, e.transmitted, e.balance_rel_error
     );
     r += &format!(
-        "heat solver ({}): {} iterations in all, at most {} in a step\n",
-        s.heat.solver, s.heat.iterations_total, s.heat.iterations_max
+        "heat solver ({}): {} iterations in all, at most {} in a step; {} nonlinear passes\n",
+        s.heat.solver, s.heat.iterations_total, s.heat.iterations_max, s.heat.passes_total
     );
     let te = &s.heat.time_error;
     r += &format!(
