@@ -34,7 +34,8 @@ pub fn gpu_memory_bytes(case: &Case) -> u64 {
     let flow = case.spec.physics.flow;
     let radius = case.list_radius();
     let pairs =
-        crate::neighbours::list_entries_per_particle(radius, case.h, case.layer().is_some()) as u64;
+        crate::neighbours::list_entries_per_particle(radius, case.dx(), case.layer().is_some())
+            as u64;
     let melt = flow && case.spec.flow.physical_melt();
     let cells: u64 = crate::neighbours::cell_dims(case.domain_length(), radius)
         .iter()

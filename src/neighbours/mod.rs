@@ -27,10 +27,13 @@ pub struct Neighbours {
 impl Neighbours {
     /// `pos` holds positions (xyz relative to the domain minimum, w free); `arrays` are the
     /// particle arrays (buffer, 32-bit words per particle) to keep in cell order, `pos` included.
+    /// `spacing`: the particles' lattice spacing, for the list's first capacity.
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         gpu: &Gpu,
         grid: Grid,
         h: f64,
+        spacing: f64,
         layer: Option<f64>,
         n: u32,
         pos: &wgpu::Buffer,
@@ -39,7 +42,7 @@ impl Neighbours {
         let params = Params::new(n, &grid, h, crate::sph::kernel::norm(h, layer));
         let params_buf = buffer::uniform(gpu, "params", &params);
         let sort = CellSort::new(gpu, &params_buf, n, grid.cells(), pos, arrays);
-        let expected = list_entries_per_particle(grid.radius, h, layer.is_some());
+        let expected = list_entries_per_particle(grid.radius, spacing, layer.is_some());
         let list = NeighbourList::new(gpu, &params_buf, n, pos, &sort.cell_start, expected);
         Neighbours {
             grid,
@@ -69,10 +72,9 @@ impl Neighbours {
 }
 
 /// The neighbour list's first capacity per particle for a search radius (the list grows when a
-/// build needs more): the neighbours of a particle in a full lattice of spacing h / 1.3, in 3D
-/// or in the plane, with some margin. The memory estimate uses it too.
-pub fn list_entries_per_particle(radius: f64, h: f64, planar: bool) -> u32 {
-    let dx = h / 1.3;
+/// build needs more): the neighbours of a particle in a full lattice of spacing `dx`, in 3D or
+/// in the plane, with some margin. The memory estimate uses it too.
+pub fn list_entries_per_particle(radius: f64, dx: f64, planar: bool) -> u32 {
     let r = radius / dx;
     if planar {
         (std::f64::consts::PI * r * r * 1.1) as u32 + 8

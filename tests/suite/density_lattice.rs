@@ -31,7 +31,16 @@ fn lattice_density(
     let rho_b = buffer::storage_zeroed(gpu, "rho", n as u64 * 4);
     let len = side as f64 * dx;
     let grid = Grid::new([len; 3], [false; 3], 2.0 * h).unwrap();
-    let mut nb = Neighbours::new(gpu, grid, h, None, n, &pos_b, &[(&pos_b, 4), (&id_b, 1)]);
+    let mut nb = Neighbours::new(
+        gpu,
+        grid,
+        h,
+        dx,
+        None,
+        n,
+        &pos_b,
+        &[(&pos_b, 4), (&id_b, 1)],
+    );
     if let Some(l) = binding_limit {
         nb.list.binding_limit = l;
     }

@@ -74,6 +74,33 @@ fn planar_bar_matches_erfc_with_second_order() {
     }
 }
 
+/// The kernel at h = dx (`numerics.h_over_dx = 1.0`, as the conduction-only weld
+/// cases/iron_nogap.toml runs): 26 neighbours on the lattice instead of 80, with free side faces
+/// in 3D, against erfc, and its order.
+#[test]
+fn bar_at_h_equal_dx_matches_erfc_with_second_order() {
+    let mut errs = Vec::new();
+    for &n in &[10u32, 20] {
+        let text = erfc_bar::case_text(n, Sides::Free, "cg", 1.0);
+        // [numerics] is the text's last table.
+        let o = run_bar_with(&format!("{text}h_over_dx = 1.0\n"));
+        println!(
+            "free-faced 3D bar at h = dx, {n} particles per diffusion length: relative L2 error \
+             {:.3e} ({} steps, {} CG iterations, {:.2} s)",
+            o.error, o.steps, o.iterations, o.wall
+        );
+        errs.push(o.error);
+    }
+    let order = (errs[0] / errs[1]).log2();
+    println!("observed order {order:.2}");
+    assert!(
+        errs[1] <= 1e-3,
+        "error at 20 per diffusion length {:.3e}",
+        errs[1]
+    );
+    assert!(order >= 1.5, "observed order {order:.2}: errors {errs:.3?}");
+}
+
 /// Free side faces (the free-surface correction of the Laplacian at work) against periodic
 /// ones, in 3D and in the plane (where the correction solves the plane's moments only).
 #[test]

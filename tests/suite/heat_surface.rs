@@ -67,7 +67,7 @@ max_iterations = 5000
 #[test]
 fn thin_plate_carries_the_bulk_heat_flux() {
     let gpu = common::gpu();
-    for &hr in &[1.3, 2.0] {
+    for &hr in &[1.0, 1.3, 2.0] {
         let (text, q_bulk) = plate_case(hr, 0.0);
         let c = case::from_str(&text, "plate.toml").unwrap();
         let dt = c.spec.numerics.heat_dt.unwrap();

@@ -111,6 +111,8 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
         gpu,
         grid.clone(),
         h,
+        // the points are not a lattice: the capacity of one at h / 1.3 (the list grows if needed)
+        h / 1.3,
         None,
         n,
         &pos_b,
