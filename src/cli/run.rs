@@ -99,13 +99,36 @@ pub fn bench(
     }
     let wants = |p: &str| only.as_ref().is_none_or(|o| o.iter().any(|x| x == p));
     let gpu = Gpu::open(adapter)?;
-    let sizes = sizes.unwrap_or_else(|| {
-        let mut s = vec![100_000, 1_000_000];
-        if gpu.info.device_type != wgpu::DeviceType::Cpu && gpu.limits.max_buffer_size >= 4 << 30 {
-            s.push(10_000_000);
+    // Per-particle arrays are bound whole (estimate::check_fits): the most particles a size may have.
+    let most = gpu
+        .limits
+        .max_storage_buffer_binding_size
+        .min(gpu.limits.max_buffer_size)
+        / ebweld::sizes::widest_per_particle();
+    let sizes = match sizes {
+        Some(s) => {
+            if let Some(n) = s.iter().find(|&&n| n > most) {
+                return Err(Error::invalid(
+                    "--sizes",
+                    format!(
+                        "{n} particles: {} binds per-particle arrays of at most {most} particles",
+                        gpu.info.name
+                    ),
+                ));
+            }
+            s
         }
-        s
-    });
+        None => {
+            let mut s = vec![100_000, 1_000_000];
+            if gpu.info.device_type != wgpu::DeviceType::Cpu
+                && gpu.limits.max_buffer_size >= 4 << 30
+                && most >= 10_000_000
+            {
+                s.push(10_000_000);
+            }
+            s
+        }
+    };
     let mut report = ebweld::bench::Report {
         adapter: gpu.describe(),
         rows: Vec::new(),

@@ -112,3 +112,20 @@ fn the_gl_backend_is_refused_not_run() {
     assert!(err.contains("Vulkan, Metal or DX12"), "message: {err}");
     assert!(!dir.join("summary.json").exists(), "a GL run wrote answers");
 }
+
+/// A benchmark size past what the adapter binds is refused before anything is allocated (it
+/// failed in wgpu's validation at the first bind group, exit 4), with the most it can take.
+#[test]
+fn a_bench_size_past_the_adapters_binding_is_refused() {
+    let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+        .args(["bench", "--only", "heat", "--sizes", "100000,4000000000"])
+        .output()
+        .expect("run ebweld");
+    let err = String::from_utf8_lossy(&out.stderr);
+    println!("exit {:?}: {}", out.status.code(), err.trim());
+    assert_eq!(out.status.code(), Some(2), "exit status");
+    assert!(
+        err.contains("--sizes") && err.contains("at most"),
+        "message: {err}"
+    );
+}
