@@ -54,6 +54,15 @@ pub fn picture_bytes(case: &Case) -> u64 {
     case.particles() * 16 + w * (w * 3 / 4) * 32
 }
 
+/// The most particles an adapter with these limits takes: every per-particle array is bound
+/// whole (the neighbour list and the per-pair arrays are paged, neighbours/list.rs).
+pub fn most_particles(limits: &wgpu::Limits) -> u64 {
+    limits
+        .max_storage_buffer_binding_size
+        .min(limits.max_buffer_size)
+        / crate::sizes::widest_per_particle()
+}
+
 /// Refuses a case whose per-particle arrays pass what the adapter binds or holds in one buffer,
 /// before anything is allocated: the sizes, the adapter's limit and the particle count it
 /// allows in the message (exit 4).
@@ -77,7 +86,7 @@ pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
             "{n} particles need per-particle arrays of {:.1} MiB ({widest} B a particle) bound whole; this adapter binds {:.1} MiB ({name}): at most {} particles. A coarser numerics.dx, a smaller domain or an adapter with larger bindings",
             mib(bytes),
             mib(limit),
-            limit / widest
+            most_particles(limits)
         )));
     }
     Ok(())

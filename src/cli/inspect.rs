@@ -190,7 +190,7 @@ fn print_memory(c: &case::Case) -> Result<(), Error> {
             "  fits {}: it binds {:.1} MiB in one array, so up to {} particles (the neighbour list is paged)",
             a.name,
             mib(bind),
-            bind / ebweld::sizes::widest_per_particle()
+            estimate::most_particles(&limits)
         );
     }
     Ok(())

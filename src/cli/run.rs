@@ -99,12 +99,7 @@ pub fn bench(
     }
     let wants = |p: &str| only.as_ref().is_none_or(|o| o.iter().any(|x| x == p));
     let gpu = Gpu::open(adapter)?;
-    // Per-particle arrays are bound whole (estimate::check_fits): the most particles a size may have.
-    let most = gpu
-        .limits
-        .max_storage_buffer_binding_size
-        .min(gpu.limits.max_buffer_size)
-        / ebweld::sizes::widest_per_particle();
+    let most = ebweld::estimate::most_particles(&gpu.limits);
     let sizes = match sizes {
         Some(s) => {
             if let Some(n) = s.iter().find(|&&n| n > most) {
