@@ -8,6 +8,7 @@ mod spec_flow;
 pub mod steps;
 mod validate;
 mod validate_cost;
+mod validate_domain;
 mod validate_material;
 
 pub use material::Material;
