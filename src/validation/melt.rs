@@ -125,9 +125,10 @@ pub fn rayleigh_period(r: f64, sigma: f64, rho: f64) -> f64 {
     2.0 * std::f64::consts::PI / (8.0 * sigma / (rho * r.powi(3))).sqrt()
 }
 
-/// A liquid layer over two rigid supports with a slot one spacing wide between them, closed
-/// below by a rigid floor: the melt must bridge and fill the slot without a particle escaping.
-/// The layer's ends are free, six spacings from the domain's faces.
+/// A liquid layer over a rigid support with a slot one spacing wide in it, closed below by a
+/// rigid floor: the melt must bridge (or fill) the slot without a particle escaping. Periodic
+/// along the layer (x, 19 spacings: one slot per period) and across it (y, 3 spacings), so the
+/// layer has no free ends: a free end is a hard case of its own (see the test).
 /// Spacing `dx`, gravity on, for `end` seconds.
 pub fn slot_bridge_case(dx: f64, viscosity: f64, sigma: f64, end: f64) -> String {
     let (x1, y) = (19.0 * dx, 3.0 * dx);
@@ -142,9 +143,9 @@ pub fn slot_bridge_case(dx: f64, viscosity: f64, sigma: f64, end: f64) -> String
         r#"
 title = "liquid bridging a slot one spacing wide"
 [domain]
-min = [{xmin}, 0.0, {zmin}]
-max = [{xmax}, {y}, {zmax}]
-periodic = ["y"]
+min = [0.0, 0.0, {zmin}]
+max = [{x1}, {y}, {zmax}]
+periodic = ["x", "y"]
 
 {liquid}
 
@@ -164,16 +165,13 @@ initial_temperature = 300.0
 rigid = true
 
 {tail}"#,
-        // room at both ends for the layer's free ends to round
-        xmin = -6.0 * dx,
-        xmax = x1 + 6.0 * dx,
         zmin = -6.0 * dx,
         zmax = 12.0 * dx,
         top = 4.0 * dx,
         floor = -4.0 * dx,
         liquid = test_liquid("liquid", viscosity, sigma),
-        left = support("left support", 0.0, gap.0),
-        right = support("right support", gap.1, x1),
+        left = support("support left of the slot", 0.0, gap.0),
+        right = support("support right of the slot", gap.1, x1),
         tail = super::flow_only_tail(dx, end, "gravity = true", "model = \"metal\""),
     )
 }

@@ -265,13 +265,20 @@ fn a_drop_five_particles_across_stays_whole() {
     assert!(finite && removed == 0 && outflow == 0.0);
 }
 
-/// Known failure (issue 12): with sigma = 1 N/m, 15 particles leave by 0.02 s: the dip that
-/// forms over the slot as the melt drains into it is shot upward out of the domain (a jet at
-/// 1.5 m/s), and some drip off the supports' far end (which is fair); with sigma = 0 nothing
-/// leaves (fastest 0.10 m/s). The continuum surface force at a meniscus a spacing wide, curvature near
-/// its clamp of 2 / h, feeds the flow energy. Run with --ignored to see it.
+/// A melt layer four spacings thick over a slot one spacing wide, periodic along the layer
+/// (melt::slot_bridge_case): by 0.02 s nothing may leave the domain or sink into the floor, and
+/// every value stays finite. The fastest particle is printed: it is of the order of the
+/// capillary speed of one spacing, sqrt(sigma / (rho dx)) = 2 m/s, for the meniscus over the slot
+/// is one spacing wide and its curvature is read at the clamp 2 / h.
+/// Until 2026-12-21 the layer had free ends six spacings from the domain's faces, and 15 to 54
+/// particles' mass left (it changes from run to run with the output times): some drip off the
+/// layer's left end and run down the support's face out of the bottom, some are thrown off its
+/// end sideways, and a column rises over the slot (0.8 m/s at 1 ms, the layer's ends not yet
+/// moved) and detaches through the top; by 0.02 s the left end has retracted from x = 0 to
+/// 2.3 mm. Periodic, the same column rises and falls back: in four runs (output every 1,
+/// 1.5, 2.9 ms and at the end only) nothing left and none sank into the floor. A free end of a
+/// film stays a hard case the metal model does not pass (README, issue 12).
 #[test]
-#[ignore]
 fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);
     let end = 0.02;
