@@ -488,3 +488,43 @@ fn converge_reports_levels_extrapolation_and_error() {
         serde_json::from_str(&std::fs::read_to_string(out.join("converge.json")).unwrap()).unwrap();
     assert_eq!(json["levels"], json2["levels"]);
 }
+
+/// 100,000 flow steps of the gap CI case's weld, all finite, nothing lost (issue 12's long
+/// hard case). The case's own plates (6 mm) hold a pool for 26,375 flow steps only, so the
+/// plates and the track are stretched along the joint to 36 mm (the beam runs 1.7 s) and the
+/// run ends at 1.8 s with melt still in the pool: every one of its ~113,000 flow steps moves
+/// melt. Run as a user runs it (`ebweld run ... --set`, exit status 0: a value that is not a
+/// number stops a run); 2399 s on two cores (2026-12-21), hence ignored: run it with --ignored.
+#[test]
+#[ignore = "40 minutes on two cores"]
+fn the_gap_ci_weld_over_36_mm_runs_100000_flow_steps_whole() {
+    let out = out_dir("gap_ci_long");
+    let os = out.to_string_lossy().to_string();
+    let sets = [
+        "domain.max[0]=0.0365".to_string(),
+        "body[0].max[0]=0.036".into(),
+        "body[1].max[0]=0.036".into(),
+        "body[2].max[0]=0.036".into(),
+        "beam.stop_x=0.035".into(),
+        "numerics.end_time=1.8".into(),
+        "output.interval=0.1".into(),
+    ];
+    let mut args = vec!["run", "cases/iron_gap_ci.toml", "--out", &os];
+    for s in &sets {
+        args.extend(["--set", s.as_str()]);
+    }
+    print!("{}", ebweld(&args));
+    let s = summary(&out);
+    let steps = s["flow"]["steps"].as_u64().unwrap();
+    let outflow = s["energy"]["outflow_mass_kg"].as_f64().unwrap();
+    let evaporated = s["energy"]["evaporated_mass_kg"].as_f64().unwrap();
+    let balance = s["energy"]["balance_rel_error"].as_f64().unwrap();
+    println!(
+        "gap CI weld over 36 mm: {steps} flow steps, outflow {outflow:e} kg, evaporated \
+         {evaporated:e} kg, energy balance {balance:.2e}, peak speed {} m/s",
+        s["flow"]["peak_speed_m_s"]
+    );
+    assert!(steps >= 100_000, "{steps} flow steps");
+    assert!(outflow == 0.0 && evaporated == 0.0, "melt lost");
+    assert!(balance.abs() <= 1e-5, "energy balance {balance:e}");
+}
