@@ -13,7 +13,8 @@
 //   with a solid neighbour's velocity its no-slip ghost (flow_wall_pressure.wgsl);
 // - CAPILLARY: surface tension as a continuum surface force (Brackbill et al. 1992),
 //   du_i/dt += sigma_i kappa_i n_i / rho_i, with n_i the kernel-sum normal of flow_normal.wgsl
-//   (its free-surface factor makes the force integrate to sigma kappa through the face) and
+//   (its free-surface factor makes the force integrate to sigma kappa through the face), its
+//   direction smoothed over the neighbours (flow_normal_smooth.wgsl), and
 //   kappa_i = -div n^ from the neighbours' unit normals, weighted by how much of a face each
 //   is, normalised by the tangential second moment so that a one-sided neighbourhood still
 //   gives the curvature, and taken out from the particle's layer to the face. Not the

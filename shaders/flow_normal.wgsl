@@ -9,7 +9,8 @@
 // (self included) read against a flat face: S = 1/2 + G(d / h), G the cubic spline's mass
 // between the face and depth d (closed form below). flow_forces.wgsl takes the curvature of
 // the face, not of the particle's own layer, from it.
-// normal[i] = (n_i, depth_i), for the moving particles (the index list mobile_idx).
+// normal_raw[i] = (n_i, depth_i), for the moving particles (the index list mobile_idx);
+// flow_normal_smooth.wgsl then smooths its direction into normal.
 #import index
 #import cells
 #import chunk
@@ -23,7 +24,7 @@
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
 @group(0) @binding(3) var<storage, read> info: array<u32>;
 @group(0) @binding(5) var<storage, read> nbr_offset: array<u32>;
-@group(0) @binding(6) var<storage, read_write> normal: array<vec4<f32>>;
+@group(0) @binding(6) var<storage, read_write> normal_raw: array<vec4<f32>>;
 @group(1) @binding(1) var<storage, read> nbr_list: array<u32>;
 
 const FREE_SURFACE_FACTOR: f32 = 2.0;
@@ -43,7 +44,7 @@ fn per_particle(i: u32) {
             sum = sum + vol * kernel_w(nb.len);
         }
     }
-    normal[i] = vec4<f32>(FREE_SURFACE_FACTOR * n, params.h * depth_of(sum));
+    normal_raw[i] = vec4<f32>(FREE_SURFACE_FACTOR * n, params.h * depth_of(sum));
 }
 
 // Kernel mass between a flat face and depth s h inside it: G(s), G(2) = 1/2.

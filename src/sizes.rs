@@ -95,6 +95,8 @@ pub const WALL_IDX: Array = array("wall indices", 4, Flow);
 pub const WALL_NBR_OFFSET: Array = scan_input("wall nbr offset", Flow);
 pub const WALL_VEL: Array = array("wall ghost velocity", 16, Melt);
 pub const NORMAL: Array = array("surface normal", 16, Melt);
+/// the normal before its direction is smoothed (flow_normal_smooth.wgsl)
+pub const NORMAL_RAW: Array = array("surface normal, unsmoothed", 16, Melt);
 
 /// Every per-particle array.
 pub const PER_PARTICLE: &[Array] = &[
@@ -137,6 +139,7 @@ pub const PER_PARTICLE: &[Array] = &[
     WALL_NBR_OFFSET,
     WALL_VEL,
     NORMAL,
+    NORMAL_RAW,
 ];
 
 // Per neighbour-list entry (neighbours/list.rs): the entry and the heat solver's pair arrays.

@@ -60,8 +60,9 @@ struct Kernels {
     /// the wall pressure over the whole neighbour list, and over the wall list
     wall: Twice,
     wall_compact: Twice,
-    /// surface normals, with surface tension only
+    /// surface normals and their smoothing, with surface tension only
     normal: Option<Twice>,
+    normal_smooth: Option<Twice>,
     dt: Rc<Kernel>,
     clock: Rc<Kernel>,
     predict: Rc<Kernel>,
@@ -91,6 +92,7 @@ struct SubsetBound {
     forces: [PairBindings; 2],
     wall: [PairBindings; 2],
     normal: Option<[PairBindings; 2]>,
+    normal_smooth: Option<[PairBindings; 2]>,
 }
 
 /// A numerical failure found on the GPU (a value not a finite number): the particle's index
@@ -115,6 +117,7 @@ pub struct FlowSolver {
     wall_vel: wgpu::Buffer,
     /// surface normal and surface tension of the moving particles (model "metal")
     normal: wgpu::Buffer,
+    normal_raw: wgpu::Buffer,
     mark_mobile: wgpu::Buffer,
     mark_wall: wgpu::Buffer,
     mobile_idx: wgpu::Buffer,
@@ -173,6 +176,7 @@ impl FlowSolver {
             pos_build: per_particle(&sizes::POS_BUILD),
             wall_vel: melt_array(&sizes::WALL_VEL),
             normal: melt_array(&sizes::NORMAL),
+            normal_raw: melt_array(&sizes::NORMAL_RAW),
             mark_mobile,
             mark_wall,
             mobile_idx: per_particle(&sizes::MOBILE_IDX),
@@ -199,6 +203,7 @@ impl FlowSolver {
                     &[("VISCOUS", switch(melt)), ("COMPACT", 1.0)],
                 ),
                 normal: melt.then(|| Twice::new(gpu, "flow_normal")),
+                normal_smooth: melt.then(|| Twice::new(gpu, "flow_normal_smooth")),
                 dt: gpu.kernel("flow_dt", &[]),
                 clock: gpu.kernel("flow_clock", &[]),
                 predict: gpu.kernel("flow_predict", &[("VERLET", switch(verlet))]),
@@ -230,6 +235,7 @@ impl FlowSolver {
             ("pos_build", (&self.pos_build).into()),
             ("wall_vel", (&self.wall_vel).into()),
             ("normal", (&self.normal).into()),
+            ("normal_raw", (&self.normal_raw).into()),
             ("mark_mobile", (&self.mark_mobile).into()),
             ("mark_wall", (&self.mark_wall).into()),
             ("mobile_idx", (&self.mobile_idx).into()),
@@ -304,6 +310,11 @@ impl FlowSolver {
             Stage::WallPressure(at) => sb().wall[half(at)].record(rec, self.wall_kernels().at(at)),
             Stage::Normal(at) => {
                 if let (Some(t), Some(nb)) = (&k.normal, &sb().normal) {
+                    nb[half(at)].record(rec, t.at(at));
+                }
+            }
+            Stage::NormalSmooth(at) => {
+                if let (Some(t), Some(nb)) = (&k.normal_smooth, &sb().normal_smooth) {
                     nb[half(at)].record(rec, t.at(at));
                 }
             }

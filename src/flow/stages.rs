@@ -36,6 +36,8 @@ pub enum Stage {
     WallPressure(At),
     /// surface normals, for the capillary force (flow_normal.wgsl)
     Normal(At),
+    /// their directions smoothed over the neighbours (flow_normal_smooth.wgsl)
+    NormalSmooth(At),
     /// accelerations and the density rate (flow_forces.wgsl)
     Forces(At),
     /// the step size's partials (flow_dt.wgsl)
@@ -69,6 +71,8 @@ impl crate::gpu::stages::Stage for Stage {
             Stage::WallPressure(At::Predicted) => "flow_wall_pressure:predicted",
             Stage::Normal(At::Start) => "flow_normal:start",
             Stage::Normal(At::Predicted) => "flow_normal:predicted",
+            Stage::NormalSmooth(At::Start) => "flow_normal_smooth:start",
+            Stage::NormalSmooth(At::Predicted) => "flow_normal_smooth:predicted",
             Stage::Forces(At::Start) => "flow_forces:start",
             Stage::Forces(At::Predicted) => "flow_forces:predicted",
             Stage::Dt => "flow_dt",
@@ -90,6 +94,7 @@ pub const RATES: &[Stage] = &[
     Stage::Eos(At::Start),
     Stage::WallPressure(At::Start),
     Stage::Normal(At::Start),
+    Stage::NormalSmooth(At::Start),
     Stage::Forces(At::Start),
 ];
 /// The rates at a step's start when the last corrector left the pressures (density by
@@ -97,6 +102,7 @@ pub const RATES: &[Stage] = &[
 pub const RATES_AFTER_CORRECT: &[Stage] = &[
     Stage::WallPressure(At::Start),
     Stage::Normal(At::Start),
+    Stage::NormalSmooth(At::Start),
     Stage::Forces(At::Start),
 ];
 /// The step from its start's rates: size, clock, predictor, the rates there, corrector.
@@ -108,6 +114,7 @@ pub const ADVANCE: &[Stage] = &[
     Stage::Eos(At::Predicted),
     Stage::WallPressure(At::Predicted),
     Stage::Normal(At::Predicted),
+    Stage::NormalSmooth(At::Predicted),
     Stage::Forces(At::Predicted),
     Stage::Correct,
 ];

@@ -118,6 +118,11 @@ impl FlowSolver {
                 .normal
                 .as_ref()
                 .map(|t| both(t, &mobile, self.mobile)),
+            normal_smooth: self
+                .k
+                .normal_smooth
+                .as_ref()
+                .map(|t| both(t, &mobile, self.mobile)),
         });
     }
 
