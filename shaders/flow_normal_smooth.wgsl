@@ -5,7 +5,7 @@
 // particle's own; only the direction is smoothed. Why: on a face cut from the particles' lattice
 // (or disordered by the flow) each n_i leans by about 8 degrees rms from the face's normal
 // whatever the spacing, and the curvature, a divergence of the unit normals over one smoothing
-// length, scatters by about 0.15 / h: on the oscillating drop's first lattice 138 /m at 8
+// length, scatters by about 0.1 / h: on the oscillating drop's first lattice 138 /m at 8
 // spacings per radius (196 /m at 12), more than the l = 2 shape's whole variation of 116 /m.
 // Smoothed once, the directions lean 4.3 degrees and the curvature scatters 85 /m (105 /m).
 #import index
