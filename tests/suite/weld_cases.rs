@@ -501,17 +501,17 @@ fn the_gap_ci_weld_over_36_mm_runs_100000_flow_steps_whole() {
     let out = out_dir("gap_ci_long");
     let os = out.to_string_lossy().to_string();
     let sets = [
-        "domain.max[0]=0.0365".to_string(),
-        "body[0].max[0]=0.036".into(),
-        "body[1].max[0]=0.036".into(),
-        "body[2].max[0]=0.036".into(),
-        "beam.stop_x=0.035".into(),
-        "numerics.end_time=1.8".into(),
-        "output.interval=0.1".into(),
+        "domain.max[0]=0.0365",
+        "body[0].max[0]=0.036",
+        "body[1].max[0]=0.036",
+        "body[2].max[0]=0.036",
+        "beam.stop_x=0.035",
+        "numerics.end_time=1.8",
+        "output.interval=0.1",
     ];
     let mut args = vec!["run", "cases/iron_gap_ci.toml", "--out", &os];
-    for s in &sets {
-        args.extend(["--set", s.as_str()]);
+    for s in sets {
+        args.extend(["--set", s]);
     }
     print!("{}", ebweld(&args));
     let s = summary(&out);
