@@ -1,5 +1,5 @@
-// Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); positions wrap
-// on periodic axes. VERLET: r stays where the predictor put it (r^n + dt u^n + dt^2/2 a^n,
+// Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); on periodic
+// axes positions wrap at the next cell sort (cells_count.wgsl), not here. VERLET: r stays where the predictor put it (r^n + dt u^n + dt^2/2 a^n,
 // velocity Verlet), and a* serves as the next step's a^n. The reference density moves towards the one the particle's temperature and
 // liquid fraction give, with the time constant flow.relax_time: a heat step may melt a particle
 // whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
@@ -60,11 +60,6 @@ fn per_particle(i: u32) {
         p = pos[i].xyz;
     }
     let len = params.length.xyz;
-    for (var k = 0; k < 3; k = k + 1) {
-        if (params.periodic[k] == 1u) {
-            p[k] = p[k] - len[k] * floor(p[k] / len[k]);
-        }
-    }
     vel[i] = vec4<f32>(u, rho);
     pos[i] = vec4<f32>(p, pos0[i].w);
     let th = thermal[i];
@@ -81,20 +76,20 @@ fn per_particle(i: u32) {
         fail(i);
         return;
     }
-    if (any(p < vec3<f32>(0.0)) || any(p > len)) {
+    // Periodic axes wrap at the next sort (cells_count.wgsl), not here: only the others bound.
+    var outside = false;
+    for (var k = 0; k < 3; k = k + 1) {
+        outside = outside || (params.periodic[k] == 0u && (p[k] < 0.0 || p[k] > len[k]));
+    }
+    if (outside) {
         info[i] = info[i] | REMOVED | OUTFLOW;
         pos[i] = vec4<f32>(clamp(p, vec3<f32>(0.0), len), pos0[i].w);
         vel[i] = vec4<f32>(0.0, 0.0, 0.0, rho);
         atomicAdd(&flow_flags[FLAG_OUTFLOWS], 1u);
         return;
     }
-    // Displacement since the lists were built, with periodic images taken into account.
-    var d = p - pos_build[i].xyz;
-    for (var k = 0; k < 3; k = k + 1) {
-        if (params.periodic[k] == 1u) {
-            d[k] = d[k] - len[k] * round(d[k] / len[k]);
-        }
-    }
+    // Displacement since the lists were built (no particle wraps in between).
+    let d = p - pos_build[i].xyz;
     if (dot(d, d) > flow.rebuild_displacement2) {
         atomicStore(&flow_flags[FLAG_PENDING], 1u);
     }

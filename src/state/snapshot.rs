@@ -37,6 +37,7 @@ impl Snapshot {
         let info: Vec<u32> = buffer::read(gpu, &st.info, 0, n);
         let pc: Option<Vec<[f32; 2]>> = pc.map(|b| buffer::read(gpu, b, 0, n));
         let o = case.domain_min;
+        let len = case.domain_length();
         let mut s = Snapshot {
             pos: vec![[0.0; 3]; n as usize],
             mass: vec![0.0; n as usize],
@@ -53,7 +54,15 @@ impl Snapshot {
         for (slot, &i) in id.iter().enumerate() {
             let i = i as usize;
             let p = pos[slot];
-            s.pos[i] = [0, 1, 2].map(|a| p[a] as f64 + o[a]);
+            // On a periodic axis a moving particle wraps at the next cell sort
+            // (cells_count.wgsl): until then it may lie up to a skin outside the domain.
+            s.pos[i] = [0, 1, 2].map(|a| {
+                let mut x = p[a] as f64;
+                if case.periodic[a] {
+                    x = x.rem_euclid(len[a]);
+                }
+                x + o[a]
+            });
             s.mass[i] = p[3] as f64;
             let v = vel[slot];
             s.velocity[i] = [v[0] as f64, v[1] as f64, v[2] as f64];

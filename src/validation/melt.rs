@@ -131,17 +131,77 @@ pub fn rayleigh_period(r: f64, sigma: f64, rho: f64) -> f64 {
 /// layer has no free ends: a free end is a hard case of its own (see the test).
 /// Spacing `dx`, gravity on, for `end` seconds.
 pub fn slot_bridge_case(dx: f64, viscosity: f64, sigma: f64, end: f64) -> String {
+    periodic_layer_case(
+        dx,
+        viscosity,
+        sigma,
+        end,
+        Some((9.0 * dx, 10.0 * dx)),
+        0.0,
+        4.0,
+    )
+}
+
+/// The slot bridge's layer (19 spacings along x, 3 across y, periodic in both), `layers`
+/// spacings thick, on a support without a slot, set moving along x at `speed`: a flat face
+/// whose particles cross the periodic seams, shear flow against the no-slip support
+/// (`sheared_layer_mean_velocity`).
+pub fn sheared_layer_case(
+    dx: f64,
+    viscosity: f64,
+    sigma: f64,
+    end: f64,
+    speed: f64,
+    layers: f64,
+) -> String {
+    periodic_layer_case(dx, viscosity, sigma, end, None, speed, layers)
+}
+
+/// The mean velocity of a layer of thickness `depth` set moving at `speed` at t = 0 over a
+/// no-slip floor, with a free top (u_z = 0 at z = 0, du/dz = 0 at z = depth), after `t`: the
+/// diffusion equation's series, sum over odd modes of 8 / (k pi)^2 exp(-nu (k pi / 2H)^2 t).
+pub fn sheared_layer_mean_velocity(speed: f64, nu: f64, depth: f64, t: f64) -> f64 {
+    let pi = std::f64::consts::PI;
+    (0..4000)
+        .map(|n| {
+            let k = (2 * n + 1) as f64;
+            8.0 / (k * k * pi * pi) * (-nu * (k * pi / (2.0 * depth)).powi(2) * t).exp()
+        })
+        .sum::<f64>()
+        * speed
+}
+
+fn periodic_layer_case(
+    dx: f64,
+    viscosity: f64,
+    sigma: f64,
+    end: f64,
+    gap: Option<(f64, f64)>,
+    speed: f64,
+    layers: f64,
+) -> String {
     let (x1, y) = (19.0 * dx, 3.0 * dx);
-    let gap = (9.0 * dx, 10.0 * dx);
     let support = |name: &str, a: f64, b: f64| {
         format!(
             "[[body]]\nname = \"{name}\"\nmin = [{a}, 0.0, {z0}]\nmax = [{b}, {y}, 0.0]\nmaterial = \"liquid\"\ninitial_temperature = 300.0\nrigid = true\n\n",
             z0 = -4.0 * dx
         )
     };
+    let supports = match gap {
+        Some(g) => {
+            support("support left of the slot", 0.0, g.0)
+                + &support("support right of the slot", g.1, x1)
+        }
+        None => support("support", 0.0, x1),
+    };
+    let velocity = if speed != 0.0 {
+        format!("velocity = [{speed}, 0.0, 0.0]\n")
+    } else {
+        String::new()
+    };
     format!(
         r#"
-title = "liquid bridging a slot one spacing wide"
+title = "{title}"
 [domain]
 min = [0.0, 0.0, {zmin}]
 max = [{x1}, {y}, {zmax}]
@@ -155,8 +215,8 @@ min = [0.0, 0.0, 0.0]
 max = [{x1}, {y}, {top}]
 material = "liquid"
 initial_temperature = 300.0
-
-{left}{right}[[body]]
+{velocity}
+{supports}[[body]]
 name = "floor"
 min = [0.0, 0.0, {zmin}]
 max = [{x1}, {y}, {floor}]
@@ -165,13 +225,16 @@ initial_temperature = 300.0
 rigid = true
 
 {tail}"#,
+        title = if gap.is_some() {
+            "liquid bridging a slot one spacing wide"
+        } else {
+            "a liquid layer sheared over a rigid support"
+        },
         zmin = -6.0 * dx,
-        zmax = 12.0 * dx,
-        top = 4.0 * dx,
+        zmax = (layers + 8.0) * dx,
+        top = layers * dx,
         floor = -4.0 * dx,
         liquid = test_liquid("liquid", viscosity, sigma),
-        left = support("support left of the slot", 0.0, gap.0),
-        right = support("support right of the slot", gap.1, x1),
         tail = super::flow_only_tail(dx, end, "gravity = true", "model = \"metal\""),
     )
 }

@@ -241,17 +241,88 @@ fn a_drop_five_particles_across_stays_whole() {
     assert!(finite && removed == 0 && outflow == 0.0);
 }
 
+/// A melt layer under surface tension, periodic along x and y, set sliding along x over a
+/// no-slip support (melt::sheared_layer_case): its face is flat, so surface tension must do
+/// nothing, and the mean velocity must decay as the viscous analytic solution of a layer on a
+/// no-slip floor with a free top. Particles cross the periodic seams all along. Until
+/// 2026-12-22 positions wrapped onto the domain in the corrector, between two list builds, while
+/// the list entries still named the neighbour's image of the last build: pairs across the seam
+/// dropped out, each particle that crossed looked like a free face to its neighbours, and the
+/// surface force blew this layer apart within 2 ms of the first crossing (fastest 1.27 m/s at
+/// 4 ms, the face 2.5 spacings above its place by 8 ms, the mean velocity 159% off by 18 ms).
+/// Now 2.6% at most (4 spacings thick: 5.9%, so a resolution error), the face within 0.01 dx.
+#[test]
+fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
+    let (dx, sigma, mu, speed) = (2.5e-4, 1.0, 5e-3, 0.05);
+    let layers = 8.0;
+    let (rho, depth) = (1000.0, layers * dx);
+    let gpu = common::gpu();
+    let end = 0.02;
+    let text = melt::sheared_layer_case(dx, mu, sigma, end, speed, layers);
+    let mut sim = Simulation::new(&gpu, case::from_str(&text, "sheared.toml").unwrap()).unwrap();
+    let (mut worst_mean, mut worst_lift, mut fastest) = (0.0f64, 0.0f64, 0.0f64);
+    let top0 = depth - 0.5 * dx;
+    for k in 1..=10 {
+        let t = end * k as f64 / 10.0;
+        sim.advance_to(&gpu, t, None, &mut |_| {}).unwrap();
+        let snap = sim.snapshot(&gpu);
+        let liquid: Vec<usize> = (0..snap.len()).filter(|&i| snap.body(i) == 0).collect();
+        assert!(
+            liquid.iter().all(|&i| !snap.removed(i)),
+            "a particle left at t = {t}"
+        );
+        let mass: f64 = liquid.iter().map(|&i| snap.mass[i]).sum();
+        let mean = liquid
+            .iter()
+            .map(|&i| snap.mass[i] * snap.velocity[i][0])
+            .sum::<f64>()
+            / mass;
+        let exact = melt::sheared_layer_mean_velocity(speed, mu / rho, depth, t);
+        let lift = liquid
+            .iter()
+            .map(|&i| (snap.pos[i][2] - top0).max(0.0))
+            .fold(0.0, f64::max);
+        let (_, speed_now) = finite_and_fastest(&snap);
+        println!(
+            "t {:.3} s: mean velocity {mean:.5} m/s, viscous solution {exact:.5} m/s ({:+.2}%), face {:.2e} dx above its start, fastest {speed_now:.4} m/s",
+            t,
+            (mean / exact - 1.0) * 100.0,
+            lift / dx
+        );
+        worst_mean = worst_mean.max((mean / exact - 1.0).abs());
+        worst_lift = worst_lift.max(lift / dx);
+        fastest = fastest.max(speed_now);
+    }
+    println!(
+        "sheared layer, {} flow steps: mean velocity within {:.2}% of the viscous solution, face at most {:.2e} dx above its start, fastest {fastest:.4} m/s",
+        sim.counters.flow_steps,
+        worst_mean * 100.0,
+        worst_lift
+    );
+    assert!(
+        worst_mean <= 0.05,
+        "mean velocity {:.2}% off",
+        worst_mean * 100.0
+    );
+    assert!(worst_lift <= 0.1, "the face rose {worst_lift:.3} dx");
+    assert!(fastest <= 1.05 * speed, "fastest {fastest} m/s");
+}
+
 /// Known failure (issue 12): a melt layer four spacings thick over a slot one spacing wide,
 /// periodic along the layer (melt::slot_bridge_case), should keep every particle inside the
-/// domain and out of the floor for 0.02 s, every value finite. With the smoothed normal
-/// directions (flow_normal_smooth.wgsl, 2026-12-21) 2.16e-6 kg (138 particles' mass) leaves
-/// through the top, fastest 2.6 m/s: the meniscus over the slot is one spacing wide, and the
-/// layer is thrown up within 5 ms. Smoothing only over neighbours whose normals lie within 45
-/// degrees of the particle's own: 2.8e-7 kg, but the oscillating drop then +7.7% and 2.1e-2 m/s.
-/// With the unsmoothed normals nothing left in four runs (fastest 1.6 to 2.3 m/s). Until
-/// 2026-12-21 the layer had free ends, and 15 to 54 particles' mass left: drips off an end,
-/// throws off it, and a column rising over the slot (0.8 m/s at 1 ms) that detached through the
-/// top. Run it with --ignored.
+/// domain and out of the floor for 0.02 s, every value finite. On 2026-12-22, with the
+/// periodic seams fixed (the sheared-layer test above), 2.19e-6 kg leaves through the top,
+/// fastest 1.25 m/s. What drives it is the notch, not the seams: the same layer without the
+/// slot stays at rest, and so does the slot without surface tension. Over the notch the melt
+/// goes into tension (198 of its 228 particles below zero pressure at 0.2 ms, down to -5.7 kPa
+/// by 2 ms) and compression (22.5 kPa at 1.8 ms: 14% denser, for at the case's sound speed of
+/// 10 m/s B = rho c0^2 / 7 is only 14 kPa, against a capillary pressure of 6.2 kPa at the
+/// curvature's clamp, sigma 2 / h), and the surface force on the one-spacing notch does not sum
+/// to zero: at c0 = 50 m/s the whole layer rose off its support, its mean upward velocity 0.24
+/// m/s by 5 ms. c0 = 50 m/s with tension control (the pressure difference form, Sun et al.
+/// 2018, for interior particles in tension) kept it in place and nothing left, but it still
+/// stirred at 0.36 m/s rms, at five times the steps: not kept. Until 2026-12-21 the layer had
+/// free ends (drips and throws off them). Run it with --ignored.
 #[test]
 #[ignore = "known failure: 2.2e-6 kg leaves (issue 12)"]
 fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
