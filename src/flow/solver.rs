@@ -61,8 +61,7 @@ struct Kernels {
     wall: Twice,
     wall_compact: Twice,
     /// surface normals and their smoothing, with surface tension only
-    normal: Option<Twice>,
-    normal_smooth: Option<Twice>,
+    normal: Option<NormalKernels>,
     dt: Rc<Kernel>,
     clock: Rc<Kernel>,
     predict: Rc<Kernel>,
@@ -71,6 +70,13 @@ struct Kernels {
     near: Rc<Kernel>,
     mark: Rc<Kernel>,
     scatter: Rc<Kernel>,
+}
+
+/// The surface normals' two passes: the kernel-sum gradient (flow_normal.wgsl), then its
+/// direction smoothed over the neighbours (flow_normal_smooth.wgsl).
+struct NormalKernels {
+    raw: Twice,
+    smooth: Twice,
 }
 
 /// Bindings that follow the particle arrays and the neighbour list.
@@ -91,8 +97,8 @@ struct SubsetBound {
     density: [PairBindings; 2],
     forces: [PairBindings; 2],
     wall: [PairBindings; 2],
-    normal: Option<[PairBindings; 2]>,
-    normal_smooth: Option<[PairBindings; 2]>,
+    /// the two normal passes, as `NormalKernels`
+    normal: Option<[[PairBindings; 2]; 2]>,
 }
 
 /// A numerical failure found on the GPU (a value not a finite number): the particle's index
@@ -202,8 +208,10 @@ impl FlowSolver {
                     "flow_wall_pressure",
                     &[("VISCOUS", switch(melt)), ("COMPACT", 1.0)],
                 ),
-                normal: melt.then(|| Twice::new(gpu, "flow_normal")),
-                normal_smooth: melt.then(|| Twice::new(gpu, "flow_normal_smooth")),
+                normal: melt.then(|| NormalKernels {
+                    raw: Twice::new(gpu, "flow_normal"),
+                    smooth: Twice::new(gpu, "flow_normal_smooth"),
+                }),
                 dt: gpu.kernel("flow_dt", &[]),
                 clock: gpu.kernel("flow_clock", &[]),
                 predict: gpu.kernel("flow_predict", &[("VERLET", switch(verlet))]),
@@ -310,12 +318,12 @@ impl FlowSolver {
             Stage::WallPressure(at) => sb().wall[half(at)].record(rec, self.wall_kernels().at(at)),
             Stage::Normal(at) => {
                 if let (Some(t), Some(nb)) = (&k.normal, &sb().normal) {
-                    nb[half(at)].record(rec, t.at(at));
+                    nb[0][half(at)].record(rec, t.raw.at(at));
                 }
             }
             Stage::NormalSmooth(at) => {
-                if let (Some(t), Some(nb)) = (&k.normal_smooth, &sb().normal_smooth) {
-                    nb[half(at)].record(rec, t.at(at));
+                if let (Some(t), Some(nb)) = (&k.normal, &sb().normal) {
+                    nb[1][half(at)].record(rec, t.smooth.at(at));
                 }
             }
             Stage::Forces(at) => sb().forces[half(at)].record(rec, k.forces.at(at)),

@@ -113,16 +113,12 @@ impl FlowSolver {
             density: both(&self.k.density, &mobile, self.mobile),
             forces: both(&self.k.forces, &mobile, self.mobile),
             wall: both(self.wall_kernels(), walls, self.walls),
-            normal: self
-                .k
-                .normal
-                .as_ref()
-                .map(|t| both(t, &mobile, self.mobile)),
-            normal_smooth: self
-                .k
-                .normal_smooth
-                .as_ref()
-                .map(|t| both(t, &mobile, self.mobile)),
+            normal: self.k.normal.as_ref().map(|t| {
+                [
+                    both(&t.raw, &mobile, self.mobile),
+                    both(&t.smooth, &mobile, self.mobile),
+                ]
+            }),
         });
     }
 
