@@ -110,6 +110,9 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             (c.spec.numerics.end_time / dt).ceil(),
             c.spec.flow.alpha()
         );
+        if c.spec.flow.physical_melt() {
+            print_capillary_compression(&c);
+        }
     }
     if let Some(b) = c.beam() {
         println!(
@@ -122,6 +125,41 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
         );
     }
     Ok(())
+}
+
+/// Under the "metal" model: how far the density swings under the capillary pressure at the
+/// curvature's clamp, 2 sigma / h, against rho c0^2 (the equation of state's stiffness near
+/// rest): weakly compressible flow assumes about 1%. Above that the melt compresses and
+/// rebounds (the slot bridge of tests/suite/flow_melt.rs: 6.2% at 10 m/s, its melt 14% denser
+/// over the slot).
+fn print_capillary_compression(c: &case::Case) {
+    let c0 = estimate::sound_speed(c);
+    let mut used: Vec<usize> = c.bodies.iter().map(|b| b.material).collect();
+    used.sort_unstable();
+    used.dedup();
+    for m in used.into_iter().map(|k| &c.materials[k]) {
+        let Some(sigma) = m.surface_tension.filter(|&s| s > 0.0) else {
+            continue;
+        };
+        let pressure = 2.0 * sigma / c.h;
+        let swing = pressure / (m.liquid_density * c0 * c0);
+        let advice = if swing > 0.01 {
+            format!(
+                ": above the 1% weakly compressible flow assumes; flow.sound_speed = {:.1} m/s \
+                 brings it to 1%",
+                (pressure / (0.01 * m.liquid_density)).sqrt()
+            )
+        } else {
+            String::new()
+        };
+        println!(
+            "  {}: capillary pressure at the curvature's clamp (2 sigma / h) {:.3} kPa, a \
+             density swing of {:.1}% at the sound speed{advice}",
+            m.name,
+            pressure * 1e-3,
+            swing * 100.0
+        );
+    }
 }
 
 /// Each body: its particles, lattice, material, temperature; a spacing stretched to fit.

@@ -129,3 +129,42 @@ fn a_bench_size_past_the_adapters_binding_is_refused() {
         "message: {err}"
     );
 }
+
+/// Under the "metal" model `check` says how far the melt's density swings under the capillary
+/// pressure at the curvature's clamp (2 sigma / h over rho c0^2) and which sound speed brings it
+/// to 1%; under "seed" (no surface tension) it says nothing of it.
+#[test]
+fn check_reports_the_capillary_compression_under_the_metal_model() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let run = |model: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+            .current_dir(root)
+            .args(["check", "cases/iron_gap_ci.toml", "--set"])
+            .arg(format!("flow.model={model}"))
+            .output()
+            .expect("run ebweld");
+        assert!(out.status.success(), "check failed");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let text = std::fs::read_to_string(root.join("cases/iron_gap_ci.toml")).unwrap();
+    let text = ebweld::study::keys::set_word(&text, "flow.model", "metal").unwrap();
+    let c = ebweld::case::from_str(&text, "iron_gap_ci.toml").unwrap();
+    let iron = c.materials.iter().find(|m| m.name == "iron").unwrap();
+    let c0 = ebweld::estimate::sound_speed(&c);
+    let pressure = 2.0 * iron.surface_tension.unwrap() / c.h;
+    let swing = pressure / (iron.liquid_density * c0 * c0);
+    let needed = (pressure / (0.01 * iron.liquid_density)).sqrt();
+    let metal = run("metal");
+    let line = metal
+        .lines()
+        .find(|l| l.contains("capillary pressure"))
+        .unwrap_or_else(|| panic!("no capillary line in:\n{metal}"));
+    println!("{line}");
+    assert!(
+        line.contains(&format!("{:.3} kPa", pressure * 1e-3)),
+        "{line}"
+    );
+    assert!(line.contains(&format!("{:.1}%", swing * 100.0)), "{line}");
+    assert!(line.contains(&format!("{needed:.1} m/s")), "{line}");
+    assert!(!run("seed").contains("capillary pressure"));
+}

@@ -317,9 +317,12 @@ fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
 /// goes into tension (198 of its 228 particles below zero pressure at 0.2 ms, down to -5.7 kPa
 /// by 2 ms) and compression (22.5 kPa at 1.8 ms: 14% denser, for at the case's sound speed of
 /// 10 m/s B = rho c0^2 / 7 is only 14 kPa, against a capillary pressure of 6.2 kPa at the
-/// curvature's clamp, sigma 2 / h), and the surface force on the one-spacing notch does not sum
-/// to zero: at c0 = 50 m/s the whole layer rose off its support, its mean upward velocity 0.24
-/// m/s by 5 ms. c0 = 50 m/s with tension control (the pressure difference form, Sun et al.
+/// curvature's clamp, sigma 2 / h). The surface force pulls the melt into the slot (on the first
+/// lattice, a CPU copy of the estimator: 82 m/s^2 on the whole layer's mass, downwards; a fully
+/// wetting slot's suction 2 sigma / w over its mouth would be 421 m/s^2, so that much is
+/// physics: the solid counts as liquid in the colour, a contact angle of zero), yet at c0 = 50
+/// m/s the whole layer rose off its support, its mean upward velocity 0.24 m/s by 5 ms: the
+/// supports' push outgrew the pull. c0 = 50 m/s with tension control (the pressure difference form, Sun et al.
 /// 2018, for interior particles in tension) kept it in place and nothing left, but it still
 /// stirred at 0.36 m/s rms, at five times the steps: not kept. Until 2026-12-21 the layer had
 /// free ends (drips and throws off them). Run it with --ignored.
