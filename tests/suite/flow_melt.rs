@@ -324,7 +324,7 @@ fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
 /// m/s the whole layer rose off its support, its mean upward velocity 0.24 m/s by 5 ms: the
 /// supports' push outgrew the pull. c0 = 50 m/s with tension control (the pressure difference form, Sun et al.
 /// 2018, for interior particles in tension) kept it in place and nothing left, but it still
-/// stirred at 0.36 m/s rms, at five times the steps: not kept. Until 2026-12-21 the layer had
+/// stirred at 0.36 m/s rms, at 4.2 times the flow steps: not kept. Until 2026-12-21 the layer had
 /// free ends (drips and throws off them). Run it with --ignored.
 #[test]
 #[ignore = "known failure: 2.2e-6 kg leaves (issue 12)"]
