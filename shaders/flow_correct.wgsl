@@ -1,6 +1,7 @@
 // Corrector: u = u^n + dt/2 (a^n + a*), rho likewise, r = r^n + dt/2 (u^n + u); on periodic
-// axes positions wrap at the next cell sort (cells_count.wgsl), not here. VERLET: r stays where the predictor put it (r^n + dt u^n + dt^2/2 a^n,
-// velocity Verlet), and a* serves as the next step's a^n. The reference density moves towards the one the particle's temperature and
+// axes positions wrap at the next cell sort (cells_count.wgsl), not here. VERLET: r stays
+// where the predictor put it (r^n + dt u^n + dt^2/2 a^n, velocity Verlet), and a* serves as
+// the next step's a^n. The reference density moves towards the one the particle's temperature and
 // liquid fraction give, with the time constant flow.relax_time: a heat step may melt a particle
 // whole, and the solid-liquid density difference (13% for the seed's iron) released at once is
 // a pressure jump of order B that throws melt out at the sound speed; spread over 20 acoustic

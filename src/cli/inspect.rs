@@ -129,25 +129,24 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
 
 /// Under the "metal" model: how far the density swings under the capillary pressure at the
 /// curvature's clamp, 2 sigma / h, against rho c0^2 (the equation of state's stiffness near
-/// rest): weakly compressible flow assumes about 1%. Above that the melt compresses and
-/// rebounds (the slot bridge of tests/suite/flow_melt.rs: 6.2% at 10 m/s, its melt 14% denser
-/// over the slot).
+/// rest), for each material that can flow at its lightest liquid density and largest surface
+/// tension (as the step's capillary limit takes them): weakly compressible flow assumes about
+/// 1%. Above that the melt compresses and rebounds (the slot bridge of tests/suite/flow_melt.rs:
+/// 6.2% at 10 m/s, its melt 14% denser over the slot).
 fn print_capillary_compression(c: &case::Case) {
     let c0 = estimate::sound_speed(c);
-    let mut used: Vec<usize> = c.bodies.iter().map(|b| b.material).collect();
-    used.sort_unstable();
-    used.dedup();
-    for m in used.into_iter().map(|k| &c.materials[k]) {
-        let Some(sigma) = m.surface_tension.filter(|&s| s > 0.0) else {
+    for melt in ebweld::flow::gpu_types::flowing_melts(c) {
+        let (rho, sigma) = (melt.density, melt.surface_tension);
+        if sigma <= 0.0 {
             continue;
-        };
+        }
         let pressure = 2.0 * sigma / c.h;
-        let swing = pressure / (m.liquid_density * c0 * c0);
+        let swing = pressure / (rho * c0 * c0);
         let advice = if swing > 0.01 {
             format!(
                 ": above the 1% weakly compressible flow assumes; flow.sound_speed = {:.1} m/s \
                  brings it to 1%",
-                (pressure / (0.01 * m.liquid_density)).sqrt()
+                (pressure / (0.01 * rho)).sqrt()
             )
         } else {
             String::new()
@@ -155,7 +154,7 @@ fn print_capillary_compression(c: &case::Case) {
         println!(
             "  {}: capillary pressure at the curvature's clamp (2 sigma / h) {:.3} kPa, a \
              density swing of {:.1}% at the sound speed{advice}",
-            m.name,
+            melt.material.name,
             pressure * 1e-3,
             swing * 100.0
         );

@@ -1,7 +1,7 @@
 //! The flow's uniform block `FlowParams` (declared here once for Rust and WGSL) and the values a
 //! case gives it.
 
-use crate::case::{spec::DensityMethod, spec::Vapour, Case};
+use crate::case::{spec::DensityMethod, spec::Vapour, Case, Material};
 use crate::estimate;
 
 crate::shared_struct! {
@@ -129,16 +129,12 @@ pub fn melt_dt_limit(case: &Case) -> Option<(f64, &'static str)> {
             best = Some((dt, what));
         }
     };
-    for b in case.bodies.iter().filter(|b| !b.rigid) {
-        let m = &case.materials[b.material];
-        let rho = m.reference_density(m.boiling_temperature, 1.0).max(1e-9);
-        let mu = m.liquid_viscosity.unwrap_or(0.0);
+    for melt in flowing_melts(case) {
+        let (rho, sigma) = (melt.density, melt.surface_tension);
+        let mu = melt.material.liquid_viscosity.unwrap_or(0.0);
         if mu > 0.0 {
             take(0.125 * h * h * rho / mu, "viscous");
         }
-        let sigma = m
-            .surface_tension_at(m.melting_temperature)
-            .max(m.surface_tension_at(m.boiling_temperature));
         if sigma > 0.0 {
             take(
                 0.25 * (rho * h.powi(3) / (2.0 * std::f64::consts::PI * sigma)).sqrt(),
@@ -147,6 +143,39 @@ pub fn melt_dt_limit(case: &Case) -> Option<(f64, &'static str)> {
         }
     }
     best
+}
+
+/// A material that can flow, with what the melt's limits take of it.
+pub struct FlowingMelt<'a> {
+    pub material: &'a Material,
+    /// its lightest liquid density, at boiling (kg/m^3)
+    pub density: f64,
+    /// its largest surface tension over the liquid range (N/m)
+    pub surface_tension: f64,
+}
+
+/// The materials of the bodies that are not rigid, each once.
+pub fn flowing_melts(case: &Case) -> Vec<FlowingMelt<'_>> {
+    let mut used: Vec<usize> = case
+        .bodies
+        .iter()
+        .filter(|b| !b.rigid)
+        .map(|b| b.material)
+        .collect();
+    used.sort_unstable();
+    used.dedup();
+    used.into_iter()
+        .map(|k| {
+            let m = &case.materials[k];
+            FlowingMelt {
+                material: m,
+                density: m.reference_density(m.boiling_temperature, 1.0).max(1e-9),
+                surface_tension: m
+                    .surface_tension_at(m.melting_temperature)
+                    .max(m.surface_tension_at(m.boiling_temperature)),
+            }
+        })
+        .collect()
 }
 
 #[cfg(test)]

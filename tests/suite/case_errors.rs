@@ -131,8 +131,8 @@ fn a_bench_size_past_the_adapters_binding_is_refused() {
 }
 
 /// Under the "metal" model `check` says how far the melt's density swings under the capillary
-/// pressure at the curvature's clamp (2 sigma / h over rho c0^2) and which sound speed brings it
-/// to 1%; under "seed" (no surface tension) it says nothing of it.
+/// pressure at the curvature's clamp (2 sigma / h over rho c0^2, at the liquid's lightest) and
+/// which sound speed brings it to 1%; under "seed" (no surface tension) it says nothing of it.
 #[test]
 fn check_reports_the_capillary_compression_under_the_metal_model() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -151,9 +151,14 @@ fn check_reports_the_capillary_compression_under_the_metal_model() {
     let c = ebweld::case::from_str(&text, "iron_gap_ci.toml").unwrap();
     let iron = c.materials.iter().find(|m| m.name == "iron").unwrap();
     let c0 = ebweld::estimate::sound_speed(&c);
-    let pressure = 2.0 * iron.surface_tension.unwrap() / c.h;
-    let swing = pressure / (iron.liquid_density * c0 * c0);
-    let needed = (pressure / (0.01 * iron.liquid_density)).sqrt();
+    // At the liquid's lightest (at boiling) and with its largest surface tension.
+    let rho = iron.reference_density(iron.boiling_temperature, 1.0);
+    let sigma = iron
+        .surface_tension_at(iron.melting_temperature)
+        .max(iron.surface_tension_at(iron.boiling_temperature));
+    let pressure = 2.0 * sigma / c.h;
+    let swing = pressure / (rho * c0 * c0);
+    let needed = (pressure / (0.01 * rho)).sqrt();
     let metal = run("metal");
     let line = metal
         .lines()
