@@ -1,8 +1,17 @@
 // Pressure that solid particles present to the liquid (after Adami, Hu and Adams 2012): the
 // Shepard average of the moving neighbours' pressures, extrapolated hydrostatically to the solid
-// particle, p_w = sum_f (p_f + rho_f g . (r_w - r_f)) W_wf / sum_f W_wf, and never below p0.
-// The solid itself does not move or compress; this is the boundary condition its liquid
-// neighbours feel, for the solids next to moving particles (the index list wall_idx).
+// particle, p_w = sum_f (p_f + rho_f g . (r_w - r_f)) W_wf / sum_f W_wf, never below p0: a
+// wall that cannot hold the liquid's tension, as in the seed's model, where tension is only
+// numerical. The solid itself does not move or compress; this is the boundary condition its
+// liquid neighbours feel, for the solids next to moving particles (the index list wall_idx).
+// WETTING (model "metal", where surface tension puts the melt in tension at a wetted solid,
+// e.g. the suction of a meniscus): a solid that never melted presents the tension too. Clamped
+// at p0 while its liquid neighbours pull, it pushed them off: the pair force from a uniform
+// tension cancels only when the wall presents the same pressure, and with the wall at p0 the
+// rest pulls the liquid away from it. A melt layer over a slot lost 61% of its mass out of
+// the top that way, 0.4% without the clamp (tests/suite/flow_melt.rs). Resolidified metal
+// keeps the clamp: its only guard against liquid coming too close is this pressure (the
+// Lennard-Jones force acts from metal that never melted only), and a pull there let liquid in.
 // With the laminar viscous term (VISCOUS) the same average of the velocities gives the no-slip
 // ghost velocity a solid presents to its liquid neighbours (Adami et al. 2012):
 // u_w = 2 u_solid - sum_f u_f W_wf / sum_f W_wf, with u_solid = 0.
@@ -18,6 +27,7 @@
 
 override VISCOUS: bool = false;
 override COMPACT: bool = false;
+override WETTING: bool = false;
 
 @group(0) @binding(1) var<storage, read> pos: array<vec4<f32>>;
 @group(0) @binding(2) var<storage, read> vel: array<vec4<f32>>;
@@ -71,7 +81,10 @@ fn per_particle(slot: u32) {
     let p0 = flow.ambient_pressure;
     var p = p0;
     if (sw > 0.0) {
-        p = max(sp / sw, p0);
+        p = sp / sw;
+        if (!WETTING || has(info[i], FUSED)) {
+            p = max(p, p0);
+        }
         if (VISCOUS) {
             wall_vel[i] = vec4<f32>(-su / sw, 0.0);
         }

@@ -202,11 +202,19 @@ impl FlowSolver {
                     "flow_forces",
                     &[("VISCOUS", switch(melt)), ("CAPILLARY", switch(melt))],
                 ),
-                wall: Twice::with(gpu, "flow_wall_pressure", &[("VISCOUS", switch(melt))]),
+                wall: Twice::with(
+                    gpu,
+                    "flow_wall_pressure",
+                    &[("VISCOUS", switch(melt)), ("WETTING", switch(melt))],
+                ),
                 wall_compact: Twice::with(
                     gpu,
                     "flow_wall_pressure",
-                    &[("VISCOUS", switch(melt)), ("COMPACT", 1.0)],
+                    &[
+                        ("VISCOUS", switch(melt)),
+                        ("WETTING", switch(melt)),
+                        ("COMPACT", 1.0),
+                    ],
                 ),
                 normal: melt.then(|| NormalKernels {
                     raw: Twice::new(gpu, "flow_normal"),

@@ -310,24 +310,18 @@ fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
 
 /// Known failure (issue 12): a melt layer four spacings thick over a slot one spacing wide,
 /// periodic along the layer (melt::slot_bridge_case), should keep every particle inside the
-/// domain and out of the floor for 0.02 s, every value finite. On 2026-12-22, with the
-/// periodic seams fixed (the sheared-layer test above), 2.19e-6 kg leaves through the top,
-/// fastest 1.25 m/s. What drives it is the notch, not the seams: the same layer without the
-/// slot stays at rest, and so does the slot without surface tension. Over the notch the melt
-/// goes into tension (198 of its 228 particles below zero pressure at 0.2 ms, down to -5.7 kPa
-/// by 2 ms) and compression (22.5 kPa at 1.8 ms: 14% denser, for at the case's sound speed of
-/// 10 m/s B = rho c0^2 / 7 is only 14 kPa, against a capillary pressure of 6.2 kPa at the
-/// curvature's clamp, sigma 2 / h). The surface force pulls the melt into the slot (on the first
-/// lattice, a CPU copy of the estimator: 82 m/s^2 on the whole layer's mass, downwards; a fully
-/// wetting slot's suction 2 sigma / w over its mouth would be 421 m/s^2, so that much is
-/// physics: the solid counts as liquid in the colour, a contact angle of zero), yet at c0 = 50
-/// m/s the whole layer rose off its support, its mean upward velocity 0.24 m/s by 5 ms: the
-/// supports' push outgrew the pull. c0 = 50 m/s with tension control (the pressure difference form, Sun et al.
-/// 2018, for interior particles in tension) kept it in place and nothing left, but it still
-/// stirred at 0.36 m/s rms, at 4.2 times the flow steps: not kept. Until 2026-12-21 the layer had
-/// free ends (drips and throws off them). Run it with --ignored.
+/// domain and out of the floor for 0.02 s, every value finite. The slot wets (the solid counts
+/// as liquid in the colour: a contact angle of zero) and its suction pulls the melt in, in jets
+/// of up to 8 m/s against the case's sound speed of 10 m/s. Filling it frees the surface energy
+/// of its walls and mouth, sigma 30 dx^2 = 1.9e-6 J, an rms speed of 1.0 m/s over the layer's
+/// 3.56e-6 kg; the layer stirs at 0.5 to 1.1 m/s rms for the whole 0.02 s (its viscous time over
+/// a millimetre is 0.2 s): that much is physics. On 2026-12-22, with solids that never melted
+/// holding the melt's tension (flow_wall_pressure.wgsl, WETTING), one particle (0.4% of the
+/// layer) leaves through the top and one ends in the floor, fastest 2.03 m/s. With the wall's
+/// pressure clamped at p0 the tense melt over the notch was pushed off its support and 2.19e-6
+/// kg (61%) left. The history of what else was tried is in docs/model.md. Run it with --ignored.
 #[test]
-#[ignore = "known failure: 2.2e-6 kg leaves (issue 12)"]
+#[ignore = "known failure: a particle leaves, one enters the floor (issue 12)"]
 fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);
     let end = 0.02;
@@ -351,10 +345,15 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
             p[0], p[1], p[2]
         );
     }
+    let layer: f64 = (0..snap.len())
+        .filter(|&i| snap.body(i) == 0)
+        .map(|i| snap.mass[i])
+        .sum();
     println!(
-        "slot bridge, {} flow steps, alpha {:.3}: finite {finite}, outflow {outflow:e} kg, liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
+        "slot bridge, {} flow steps, alpha {:.3}: finite {finite}, outflow {outflow:e} kg ({:.1}% of the layer), liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
         sim.counters.flow_steps,
-        sim.case.spec.flow.alpha()
+        sim.case.spec.flow.alpha(),
+        100.0 * outflow / layer
     );
     assert!(finite && outflow == 0.0 && below == 0);
 }
