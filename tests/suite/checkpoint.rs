@@ -110,18 +110,31 @@ fn killed_or_stopped_conduction_runs_resume_bitwise() {
     let case = block_case(&dir);
     let cs = case.to_str().unwrap();
     let whole = dir.join("whole");
+    let started = Instant::now();
     let o = run(&["run", cs, "--quiet", "--out", whole.to_str().unwrap()]);
     assert!(o.status.success(), "{}", stderr(&o));
+    // A random moment within the run: its first checkpoint comes early, so 0.4 of the whole
+    // run's wall time after it is still within the run on a slow host or a fast one (2 s for
+    // the whole run on a fast day, over 10 s on a slow one).
+    let span = 0.4 * started.elapsed().as_secs_f64();
     let mut rng = common::Rng::new(7);
     for signal in ["-KILL", "-INT"] {
         let cut = dir.join(format!("cut{signal}"));
-        // A random moment within the run (it lasts several seconds after its first checkpoint).
-        let delay = Duration::from_millis((rng.f64() * 4000.0) as u64);
-        let code = interrupt(&case, &cut, &[], signal, delay);
+        let mut delay = Duration::from_secs_f64(rng.f64() * span);
+        let mut code = interrupt(&case, &cut, &[], signal, delay);
+        // A kill after the run's end would resume nothing: sooner, on a host faster than the
+        // whole run's was.
+        for _ in 0..3 {
+            if !(signal == "-KILL" && code == Some(0)) {
+                break;
+            }
+            std::fs::remove_dir_all(&cut).unwrap();
+            delay /= 4;
+            code = interrupt(&case, &cut, &[], signal, delay);
+        }
         if signal == "-INT" && code != Some(0) {
             assert_eq!(code, Some(130), "SIGINT exits 130");
         }
-        // A kill after the run's end would resume nothing.
         if signal == "-KILL" {
             assert_eq!(code, None, "the run ended before SIGKILL reached it");
         }
