@@ -131,22 +131,22 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
 /// curvature's clamp, 2 sigma / h, against rho c0^2 (the equation of state's stiffness near
 /// rest), for each material that can flow at its lightest liquid density and largest surface
 /// tension (as the step's capillary limit takes them): weakly compressible flow assumes about
-/// 1%. Above that the melt compresses and rebounds (the slot bridge of tests/suite/flow_melt.rs:
-/// 6.2% at 10 m/s, its melt 14% denser over the slot).
+/// 1%. Above that the melt compresses and rebounds (the slot bridge of tests/suite/flow_melt.rs
+/// at 10 m/s: 6.2%, its melt 14% denser over the slot; it now runs at the speed advised here).
 fn print_capillary_compression(c: &case::Case) {
+    use ebweld::flow::gpu_types::{flowing_melts, WEAKLY_COMPRESSIBLE_SWING};
     let c0 = estimate::sound_speed(c);
-    for melt in ebweld::flow::gpu_types::flowing_melts(c) {
-        let (rho, sigma) = (melt.density, melt.surface_tension);
-        if sigma <= 0.0 {
+    for melt in flowing_melts(c) {
+        if melt.surface_tension <= 0.0 {
             continue;
         }
-        let pressure = 2.0 * sigma / c.h;
-        let swing = pressure / (rho * c0 * c0);
-        let advice = if swing > 0.01 {
+        let pressure = melt.capillary_pressure(c.h);
+        let swing = pressure / (melt.density * c0 * c0);
+        let advice = if swing > WEAKLY_COMPRESSIBLE_SWING {
             format!(
                 ": above the 1% weakly compressible flow assumes; flow.sound_speed = {:.1} m/s \
                  brings it to 1%",
-                (pressure / (0.01 * rho)).sqrt()
+                melt.capillary_sound_speed(c.h, WEAKLY_COMPRESSIBLE_SWING)
             )
         } else {
             String::new()

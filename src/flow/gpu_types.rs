@@ -154,6 +154,32 @@ pub struct FlowingMelt<'a> {
     pub surface_tension: f64,
 }
 
+/// The density swing weakly compressible flow assumes: about 1%.
+pub const WEAKLY_COMPRESSIBLE_SWING: f64 = 0.01;
+
+impl FlowingMelt<'_> {
+    /// The capillary pressure at the curvature's clamp of the surface force, 2 sigma / h (Pa).
+    pub fn capillary_pressure(&self, h: f64) -> f64 {
+        2.0 * self.surface_tension / h
+    }
+
+    /// The sound speed at which that pressure swings the density by `swing` (m/s):
+    /// sqrt(2 sigma / (h rho swing)), rho c0^2 being the equation of state's stiffness near rest.
+    pub fn capillary_sound_speed(&self, h: f64, swing: f64) -> f64 {
+        (self.capillary_pressure(h) / (swing * self.density)).sqrt()
+    }
+}
+
+/// The sound speed that keeps every flowing melt's capillary compression within
+/// [`WEAKLY_COMPRESSIBLE_SWING`] (what `ebweld check` advises); None without surface tension.
+pub fn capillary_sound_speed(case: &Case) -> Option<f64> {
+    flowing_melts(case)
+        .iter()
+        .filter(|m| m.surface_tension > 0.0)
+        .map(|m| m.capillary_sound_speed(case.h, WEAKLY_COMPRESSIBLE_SWING))
+        .reduce(f64::max)
+}
+
 /// The materials of the bodies that are not rigid, each once.
 pub fn flowing_melts(case: &Case) -> Vec<FlowingMelt<'_>> {
     let mut used: Vec<usize> = case

@@ -129,9 +129,9 @@ pub fn rayleigh_period(r: f64, sigma: f64, rho: f64) -> f64 {
 /// rigid floor: the melt must bridge (or fill) the slot without a particle escaping. Periodic
 /// along the layer (x, 19 spacings: one slot per period) and across it (y, 3 spacings), so the
 /// layer has no free ends: a free end is a hard case of its own (see the test).
-/// Spacing `dx`, gravity on, for `end` seconds.
+/// Spacing `dx`, gravity on, for `end` seconds, at the sound speed `ebweld check` advises.
 pub fn slot_bridge_case(dx: f64, viscosity: f64, sigma: f64, end: f64) -> String {
-    periodic_layer_case(
+    let text = periodic_layer_case(
         dx,
         viscosity,
         sigma,
@@ -139,7 +139,15 @@ pub fn slot_bridge_case(dx: f64, viscosity: f64, sigma: f64, end: f64) -> String
         Some((9.0 * dx, 10.0 * dx)),
         0.0,
         4.0,
-    )
+    );
+    // The sound speed `ebweld check` advises, which keeps the capillary compression within 1%
+    // (24.8 m/s at dx = 0.25 mm and sigma = 1 N/m, where the default 10 m/s swung it 6.2%).
+    let case = crate::case::from_str(&text, "slot_bridge.toml").expect("the slot bridge case");
+    match crate::flow::gpu_types::capillary_sound_speed(&case) {
+        Some(c0) => crate::study::keys::set(&text, "flow.sound_speed", c0)
+            .expect("the slot bridge's sound speed"),
+        None => text,
+    }
 }
 
 /// The slot bridge's layer (19 spacings along x, 3 across y, periodic in both), `layers`

@@ -310,18 +310,19 @@ fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
 
 /// Known failure (issue 12): a melt layer four spacings thick over a slot one spacing wide,
 /// periodic along the layer (melt::slot_bridge_case), should keep every particle inside the
-/// domain and out of the floor for 0.02 s, every value finite. The slot wets (the solid counts
-/// as liquid in the colour: a contact angle of zero) and its suction pulls the melt in, in jets
-/// of up to 8 m/s against the case's sound speed of 10 m/s. Filling it frees the surface energy
-/// of its walls and mouth, sigma 30 dx^2 = 1.9e-6 J, an rms speed of 1.0 m/s over the layer's
-/// 3.56e-6 kg; the layer stirs at 0.5 to 1.1 m/s rms for the whole 0.02 s (its viscous time over
-/// a millimetre is 0.2 s): that much is physics. On 2026-12-22, with solids that never melted
-/// holding the melt's tension (flow_wall_pressure.wgsl, WETTING), one particle (0.4% of the
-/// layer) leaves through the top and one ends in the floor, fastest 2.03 m/s. With the wall's
-/// pressure clamped at p0 the tense melt over the notch was pushed off its support and 2.19e-6
-/// kg (61%) left. The history of what else was tried is in docs/model.md. Run it with --ignored.
+/// domain and out of the floor for 0.02 s, every value finite, at the sound speed `ebweld check`
+/// advises (24.8 m/s: the capillary compression within 1%). The slot wets (the solid counts as
+/// liquid in the colour: a contact angle of zero) and its suction pulls the melt in. Filling it
+/// frees the surface energy of its walls and mouth, sigma 30 dx^2 = 1.9e-6 J, an rms speed of
+/// 1.0 m/s over the layer's 3.56e-6 kg (its viscous time over a millimetre is 0.2 s): that much
+/// is physics. On 2026-12-22, with solids that never melted holding the melt's tension
+/// (flow_wall_pressure.wgsl, WETTING): nothing leaves, one particle ends in the floor, fastest
+/// 0.50 m/s. At the default 10 m/s the melt jetted into the slot at up to 8 m/s and stirred at
+/// 0.5 to 1.1 m/s rms, one particle (0.4%) left through the top and one ended in the floor;
+/// with the wall's pressure clamped at p0 the tense melt over the notch was pushed off its
+/// support and 2.19e-6 kg (61%) left. The history is in docs/model.md. Run it with --ignored.
 #[test]
-#[ignore = "known failure: a particle leaves, one enters the floor (issue 12)"]
+#[ignore = "known failure: a particle enters the floor (issue 12)"]
 fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);
     let end = 0.02;
