@@ -9,7 +9,8 @@
 // at p0 while its liquid neighbours pull, it pushed them off: the pair force from a uniform
 // tension cancels only when the wall presents the same pressure, and with the wall at p0 the
 // rest pulls the liquid away from it. A melt layer over a slot lost 61% of its mass out of
-// the top that way, 0.4% without the clamp (tests/suite/flow_melt.rs). Resolidified metal
+// the top that way at c0 = 10 m/s, 0.4% without the clamp (tests/suite/flow_melt.rs, which now
+// runs at the sound speed `ebweld check` advises: nothing leaves). Resolidified metal
 // keeps the clamp: its only guard against liquid coming too close is this pressure (the
 // Lennard-Jones force acts from metal that never melted only), and a pull there let liquid in.
 // With the laminar viscous term (VISCOUS) the same average of the velocities gives the no-slip

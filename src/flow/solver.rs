@@ -160,6 +160,8 @@ impl FlowSolver {
         let melt = case.spec.flow.physical_melt();
         let verlet = case.spec.flow.integrator == Integrator::Verlet;
         let switch = |on: bool| if on { 1.0 } else { 0.0 };
+        // The wall pressure's physics, for both its index-list variants.
+        let wall_physics = [("VISCOUS", switch(melt)), ("WETTING", switch(melt))];
         let per_particle = |a: &sizes::Array| a.zeroed(gpu, n as u64);
         let melt_array = |a: &sizes::Array| a.zeroed(gpu, if melt { n as u64 } else { 1 });
         let mark_mobile = per_particle(&sizes::MARK_MOBILE);
@@ -202,19 +204,11 @@ impl FlowSolver {
                     "flow_forces",
                     &[("VISCOUS", switch(melt)), ("CAPILLARY", switch(melt))],
                 ),
-                wall: Twice::with(
-                    gpu,
-                    "flow_wall_pressure",
-                    &[("VISCOUS", switch(melt)), ("WETTING", switch(melt))],
-                ),
+                wall: Twice::with(gpu, "flow_wall_pressure", &wall_physics),
                 wall_compact: Twice::with(
                     gpu,
                     "flow_wall_pressure",
-                    &[
-                        ("VISCOUS", switch(melt)),
-                        ("WETTING", switch(melt)),
-                        ("COMPACT", 1.0),
-                    ],
+                    &[wall_physics[0], wall_physics[1], ("COMPACT", 1.0)],
                 ),
                 normal: melt.then(|| NormalKernels {
                     raw: Twice::new(gpu, "flow_normal"),
