@@ -51,10 +51,15 @@ pub use crate::estimate::TAIT_GAMMA;
 pub const GAS_GAMMA: f64 = 5.0 / 3.0;
 
 /// Range r0 of the Lennard-Jones force, in particle spacings. The wall pressure carries the
-/// liquid; the LJ force only guards against penetration. At a full spacing (Monaghan's r0) it
-/// kicks liquid that freezes beside liquid at the 0.7-0.9 dx a melt's particles keep: a
-/// freezing drop threw particles out at 7 m/s.
-pub const LJ_RANGE: f64 = 0.5;
+/// liquid; the LJ force only guards against penetration, so it must close the holes of the
+/// solid's cubic lattice: a face's centre lies 0.71 dx from its four corners. At 0.5 dx it did
+/// not, and a liquid particle wandered through the supports and the floor of the slot case
+/// (tests/suite/flow_melt.rs, 1.36 dx deep), where the wall pressure, mirrored from the
+/// intruder, neither pushed nor pulled. At 0.8 dx a face's centre stands a barrier of
+/// 4 x 0.1 D (2 m/s at D = 5 m^2/s^2), and liquid at rest (1 dx from the wall) does not feel
+/// it. A wider range slowed the dam break's front along its floor (5.2% RMS at 0.5 dx, 5.9% at
+/// 0.8, 7.0% at 0.9); the seed's r0 of one spacing would act on liquid at rest.
+pub const LJ_RANGE: f64 = 0.8;
 
 /// Lennard-Jones strength D (m^2/s^2): of the order of the squared fastest expected flow, as
 /// Monaghan (1994) sizes it (he takes 5 g H for a column of height H); we take 5 v^2.

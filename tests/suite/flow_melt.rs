@@ -308,53 +308,81 @@ fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
     assert!(fastest <= 1.05 * speed, "fastest {fastest} m/s");
 }
 
-/// Known failure (issue 12): a melt layer four spacings thick over a slot one spacing wide,
-/// periodic along the layer (melt::slot_bridge_case), should keep every particle inside the
-/// domain and out of the floor for 0.02 s, every value finite, at the sound speed `ebweld check`
-/// advises (24.8 m/s: the capillary compression within 1%). The slot wets (the solid counts as
-/// liquid in the colour: a contact angle of zero) and its suction pulls the melt in. Filling it
-/// frees the surface energy of its walls and mouth, sigma 30 dx^2 = 1.9e-6 J, an rms speed of
-/// 1.0 m/s over the layer's 3.56e-6 kg (its viscous time over a millimetre is 0.2 s): that much
-/// is physics. On 2026-12-22, with solids that never melted holding the melt's tension
-/// (flow_wall_pressure.wgsl, WETTING): nothing leaves, one particle ends in the floor, fastest
-/// 0.50 m/s. At the default 10 m/s the melt jetted into the slot at up to 8 m/s and stirred at
-/// 0.5 to 1.1 m/s rms, one particle (0.4%) left through the top and one ended in the floor;
-/// with the wall's pressure clamped at p0 the tense melt over the notch was pushed off its
-/// support and 2.19e-6 kg (61%) left. The history is in docs/model.md. Run it with --ignored.
+/// A melt layer four spacings thick over a slot one spacing wide, periodic along the layer
+/// (melt::slot_bridge_case), at the sound speed `ebweld check` advises (24.8 m/s: the
+/// capillary compression within 1%), keeps every particle inside the domain and out of the
+/// solid for 0.02 s, every value finite. Watched at 20 frames: no liquid particle's centre
+/// may lie more than a quarter spacing inside a rigid body's box (its outer particle rows sit
+/// half a spacing inside). The slot wets (the solid counts as liquid in the colour: a contact
+/// angle of zero), and filling it frees the surface energy of its walls and mouth, sigma 30
+/// dx^2 = 1.9e-6 J, an rms speed of 1.0 m/s over the layer's 3.56e-6 kg: the layer stirs. With
+/// the Lennard-Jones range at half a spacing a liquid particle met no force in the holes of
+/// the solid's cubic lattice (the centre of a face is 0.71 dx from its corners, of a cell 0.87
+/// dx), wandered through the supports and the floor (1.36 dx deep) and failed this test; at
+/// 0.9 dx (flow::gpu_types::LJ_RANGE) a face's centre holds it. History in docs/model.md.
 #[test]
-#[ignore = "known failure: a particle enters the floor (issue 12)"]
 fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);
     let end = 0.02;
-    let (sim, snap, outflow) = run_to_end(&melt::slot_bridge_case(dx, mu, sigma, end));
-    let (finite, speed) = finite_and_fastest(&snap);
-    let lo = sim.case.domain_min;
-    let below = (0..snap.len())
-        .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < lo[2] + 2.0 * dx)
-        .count();
-    let in_slot = (0..snap.len())
-        .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < 0.0)
-        .count();
-    let outflow_flag = ebweld::shared_constants::flags::OUTFLOW;
-    for i in (0..snap.len())
-        .filter(|&i| snap.info[i] & outflow_flag != 0)
-        .take(6)
-    {
-        let p = snap.pos[i].map(|v| v * 1e3);
-        println!(
-            "left the domain at ({:.3}, {:.3}, {:.3}) mm",
-            p[0], p[1], p[2]
-        );
+    let gpu = common::gpu();
+    let case = case::from_str(&melt::slot_bridge_case(dx, mu, sigma, end), "slot.toml").unwrap();
+    let mut sim = Simulation::new(&gpu, case).unwrap();
+    let solids: Vec<([f64; 3], [f64; 3])> = sim
+        .case
+        .bodies
+        .iter()
+        .filter(|b| b.rigid)
+        .map(|b| (b.min, b.max))
+        .collect();
+    let (lo, hi) = (sim.case.domain_min, sim.case.domain_max);
+    // How far a point lies inside a box (negative: outside), x and y periodic.
+    let inside = |p: [f64; 3], b: &([f64; 3], [f64; 3])| {
+        (0..3)
+            .map(|a| {
+                let mut v = p[a];
+                if a < 2 {
+                    v = lo[a] + (v - lo[a]).rem_euclid(hi[a] - lo[a]);
+                }
+                (v - b.0[a]).min(b.1[a] - v)
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let (mut deepest, mut fastest, mut finite) = (f64::NEG_INFINITY, 0.0f64, true);
+    let frames = 20;
+    let mut snap = sim.snapshot(&gpu);
+    for k in 1..=frames {
+        sim.advance_to(&gpu, end * k as f64 / frames as f64, None, &mut |_| {})
+            .unwrap();
+        snap = sim.snapshot(&gpu);
+        let (ok, speed) = finite_and_fastest(&snap);
+        finite &= ok;
+        fastest = fastest.max(speed);
+        for i in (0..snap.len()).filter(|&i| snap.body(i) == 0 && !snap.removed(i)) {
+            for b in &solids {
+                deepest = deepest.max(inside(snap.pos[i], b));
+            }
+        }
     }
+    let outflow = sim.audit(&gpu).energy.outflow_mass_kg;
+    let in_slot = (0..snap.len())
+        .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < -0.5 * dx)
+        .count();
     let layer: f64 = (0..snap.len())
         .filter(|&i| snap.body(i) == 0)
         .map(|i| snap.mass[i])
         .sum();
     println!(
-        "slot bridge, {} flow steps, alpha {:.3}: finite {finite}, outflow {outflow:e} kg ({:.1}% of the layer), liquid particles in the slot {in_slot}, in the floor {below}, fastest {speed:.3e} m/s",
+        "slot bridge, {} flow steps, alpha {:.3}: finite {finite}, outflow {outflow:e} kg ({:.1}% of the layer), deepest liquid centre {:.3} dx inside a solid's box (asked <= 0.25), liquid particles in the slot at the end {in_slot}, fastest {fastest:.3e} m/s",
         sim.counters.flow_steps,
         sim.case.spec.flow.alpha(),
-        100.0 * outflow / layer
+        100.0 * outflow / layer,
+        deepest / dx
     );
-    assert!(finite && outflow == 0.0 && below == 0);
+    assert!(finite, "a value is not finite");
+    assert_eq!(outflow, 0.0, "melt left the domain");
+    assert!(
+        deepest <= 0.25 * dx,
+        "a liquid particle went {:.3} dx into the solid",
+        deepest / dx
+    );
 }
