@@ -318,8 +318,9 @@ fn a_sheared_layer_slides_across_the_periodic_seams_as_the_viscous_solution() {
 /// dx^2 = 1.9e-6 J, an rms speed of 1.0 m/s over the layer's 3.56e-6 kg: the layer stirs. With
 /// the Lennard-Jones range at half a spacing a liquid particle met no force in the holes of
 /// the solid's cubic lattice (the centre of a face is 0.71 dx from its corners, of a cell 0.87
-/// dx), wandered through the supports and the floor (1.36 dx deep) and failed this test; at
-/// 0.9 dx (flow::gpu_types::LJ_RANGE) a face's centre holds it. History in docs/model.md.
+/// dx), wandered through the supports and the floor (0.47 to 1.36 dx deep) and failed this
+/// test; at 0.8 dx (flow::gpu_types::LJ_RANGE) a face's centre holds it: deepest 0.10 dx,
+/// nothing leaves, fastest 1.91 m/s (2026-12-24). History in docs/model.md.
 #[test]
 fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
     let (dx, sigma, mu) = (2.5e-4, 1.0, 5e-3);

@@ -494,9 +494,10 @@ fn converge_reports_levels_extrapolation_and_error() {
 /// plates and the track are stretched along the joint to 36 mm (the beam runs 1.7 s) and the
 /// run ends at 1.8 s with melt still in the pool: every one of its ~113,000 flow steps moves
 /// melt. Run as a user runs it (`ebweld run ... --set`, exit status 0: a value that is not a
-/// number stops a run); 2399 s on two cores (2026-12-21), hence ignored: run it with --ignored.
+/// number stops a run); 1142 s on two cores (2026-12-24; 2399 s on 2026-12-21 on a slower
+/// host), hence ignored: run it with --ignored.
 #[test]
-#[ignore = "40 minutes on two cores"]
+#[ignore = "20 to 40 minutes on two cores"]
 fn the_gap_ci_weld_over_36_mm_runs_100000_flow_steps_whole() {
     let out = out_dir("gap_ci_long");
     let os = out.to_string_lossy().to_string();
