@@ -529,3 +529,49 @@ fn the_gap_ci_weld_over_36_mm_runs_100000_flow_steps_whole() {
     assert!(outflow == 0.0 && evaporated == 0.0, "melt lost");
     assert!(balance.abs() <= 1e-5, "energy balance {balance:e}");
 }
+
+/// The seed's gas phase in a weld (issue 12): the gap CI case at 3 kW with `vapour = "gas"`,
+/// vapour staying as softened ideal-gas particles (docs/model.md, "Liquid"), runs to its end
+/// as a user runs it, the vapour that leaves through the top booked as outflow and inside the
+/// energy balance. Before the gas phase worked, this run stopped at t = 0.049 s with a particle
+/// out of the domain and exit 1. 157.6 s on two cores (2026-12-24), hence ignored: run it with
+/// --ignored.
+#[test]
+#[ignore = "3 to 8 minutes on two cores"]
+fn the_gap_ci_weld_with_vapour_as_gas_runs_to_its_end() {
+    let out = out_dir("gap_ci_gas");
+    let os = out.to_string_lossy().to_string();
+    let args = [
+        "run",
+        "cases/iron_gap_ci.toml",
+        "--out",
+        &os,
+        "--set",
+        "physics.vapour=gas",
+        "--set",
+        "beam.power=3000",
+    ];
+    print!("{}", ebweld(&args));
+    let s = summary(&out);
+    let end = s["sim_time_s"].as_f64().unwrap();
+    let steps = s["flow"]["steps"].as_u64().unwrap();
+    let outflow = s["energy"]["outflow_mass_kg"].as_f64().unwrap();
+    let outflow_j = s["energy"]["outflow_J"].as_f64().unwrap();
+    let absorbed = s["energy"]["absorbed_J"].as_f64().unwrap();
+    let balance = s["energy"]["balance_rel_error"].as_f64().unwrap();
+    println!(
+        "gap CI weld, vapour as gas, 3 kW: to t = {end} s in {steps} flow steps, {outflow:.3e} kg \
+         out carrying {outflow_j:.1} of {absorbed:.1} J, energy balance {balance:.2e}"
+    );
+    assert_eq!(
+        s["complete"].as_bool(),
+        Some(true),
+        "the run did not finish"
+    );
+    assert!((end - 0.32).abs() < 1e-9, "ended at t = {end} s");
+    assert!(
+        outflow > 0.0 && outflow_j > 0.0,
+        "no vapour left the domain"
+    );
+    assert!(balance.abs() <= 1e-5, "energy balance {balance:e}");
+}
