@@ -335,26 +335,20 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
         .filter(|b| b.rigid)
         .map(|b| (b.min, b.max))
         .collect();
-    let (lo, hi) = (sim.case.domain_min, sim.case.domain_max);
-    // How far a point lies inside a box (negative: outside), x and y periodic.
+    // How far a point lies inside a box (negative: outside). Snapshots hold positions wrapped
+    // onto the periodic domain.
     let inside = |p: [f64; 3], b: &([f64; 3], [f64; 3])| {
         (0..3)
-            .map(|a| {
-                let mut v = p[a];
-                if a < 2 {
-                    v = lo[a] + (v - lo[a]).rem_euclid(hi[a] - lo[a]);
-                }
-                (v - b.0[a]).min(b.1[a] - v)
-            })
+            .map(|a| (p[a] - b.0[a]).min(b.1[a] - p[a]))
             .fold(f64::INFINITY, f64::min)
     };
     let (mut deepest, mut fastest, mut finite) = (f64::NEG_INFINITY, 0.0f64, true);
     let frames = 20;
-    let mut snap = sim.snapshot(&gpu);
+    let mut last = None;
     for k in 1..=frames {
         sim.advance_to(&gpu, end * k as f64 / frames as f64, None, &mut |_| {})
             .unwrap();
-        snap = sim.snapshot(&gpu);
+        let snap = sim.snapshot(&gpu);
         let (ok, speed) = finite_and_fastest(&snap);
         finite &= ok;
         fastest = fastest.max(speed);
@@ -363,7 +357,9 @@ fn a_bridge_over_a_slot_one_spacing_wide_stays_whole() {
                 deepest = deepest.max(inside(snap.pos[i], b));
             }
         }
+        last = Some(snap);
     }
+    let snap = last.expect("at least one frame");
     let outflow = sim.audit(&gpu).energy.outflow_mass_kg;
     let in_slot = (0..snap.len())
         .filter(|&i| snap.body(i) == 0 && snap.pos[i][2] < -0.5 * dx)

@@ -489,6 +489,19 @@ fn converge_reports_levels_extrapolation_and_error() {
     assert_eq!(json["levels"], json2["levels"]);
 }
 
+/// The gap CI case run as a user runs it, `ebweld run cases/iron_gap_ci.toml --set ...`, into
+/// a fresh directory `name`: its summary.json.
+fn run_gap_ci(name: &str, sets: &[&str]) -> serde_json::Value {
+    let out = out_dir(name);
+    let os = out.to_string_lossy().to_string();
+    let mut args = vec!["run", "cases/iron_gap_ci.toml", "--out", &os];
+    for s in sets {
+        args.extend(["--set", s]);
+    }
+    print!("{}", ebweld(&args));
+    summary(&out)
+}
+
 /// 100,000 flow steps of the gap CI case's weld, all finite, nothing lost (issue 12's long
 /// hard case). The case's own plates (6 mm) hold a pool for 26,375 flow steps only, so the
 /// plates and the track are stretched along the joint to 36 mm (the beam runs 1.7 s) and the
@@ -499,23 +512,18 @@ fn converge_reports_levels_extrapolation_and_error() {
 #[test]
 #[ignore = "20 to 40 minutes on two cores"]
 fn the_gap_ci_weld_over_36_mm_runs_100000_flow_steps_whole() {
-    let out = out_dir("gap_ci_long");
-    let os = out.to_string_lossy().to_string();
-    let sets = [
-        "domain.max[0]=0.0365",
-        "body[0].max[0]=0.036",
-        "body[1].max[0]=0.036",
-        "body[2].max[0]=0.036",
-        "beam.stop_x=0.035",
-        "numerics.end_time=1.8",
-        "output.interval=0.1",
-    ];
-    let mut args = vec!["run", "cases/iron_gap_ci.toml", "--out", &os];
-    for s in sets {
-        args.extend(["--set", s]);
-    }
-    print!("{}", ebweld(&args));
-    let s = summary(&out);
+    let s = run_gap_ci(
+        "gap_ci_long",
+        &[
+            "domain.max[0]=0.0365",
+            "body[0].max[0]=0.036",
+            "body[1].max[0]=0.036",
+            "body[2].max[0]=0.036",
+            "beam.stop_x=0.035",
+            "numerics.end_time=1.8",
+            "output.interval=0.1",
+        ],
+    );
     let steps = s["flow"]["steps"].as_u64().unwrap();
     let outflow = s["energy"]["outflow_mass_kg"].as_f64().unwrap();
     let evaporated = s["energy"]["evaporated_mass_kg"].as_f64().unwrap();
@@ -539,20 +547,7 @@ fn the_gap_ci_weld_over_36_mm_runs_100000_flow_steps_whole() {
 #[test]
 #[ignore = "3 to 8 minutes on two cores"]
 fn the_gap_ci_weld_with_vapour_as_gas_runs_to_its_end() {
-    let out = out_dir("gap_ci_gas");
-    let os = out.to_string_lossy().to_string();
-    let args = [
-        "run",
-        "cases/iron_gap_ci.toml",
-        "--out",
-        &os,
-        "--set",
-        "physics.vapour=gas",
-        "--set",
-        "beam.power=3000",
-    ];
-    print!("{}", ebweld(&args));
-    let s = summary(&out);
+    let s = run_gap_ci("gap_ci_gas", &["physics.vapour=gas", "beam.power=3000"]);
     let end = s["sim_time_s"].as_f64().unwrap();
     let steps = s["flow"]["steps"].as_u64().unwrap();
     let outflow = s["energy"]["outflow_mass_kg"].as_f64().unwrap();
