@@ -73,6 +73,12 @@ pub struct Case {
     pub gravity: bool,
 }
 
+/// Spot radius, in spacings, from which the penetration depth is resolved: on the narrow-cone
+/// plates (tests/cases/narrow_cone.toml, 1.5 kW, L = 3 mm) the depths at dx = 0.5 mm and dx/2
+/// differed by 7.5% at a radius of 1.2 spacings, 6.4% at 1.6, 4.7% at 2.0 and 2.7% at 2.4
+/// (2026-12-24): the depth is decided at the cone's tip, about a third of its radius wide.
+pub const RESOLVED_CONE_SPACINGS: f64 = 2.0;
+
 impl Case {
     pub fn dx(&self) -> f64 {
         self.spec.numerics.dx
@@ -103,6 +109,25 @@ impl Case {
     }
     pub fn beam(&self) -> Option<&spec::Beam> {
         self.spec.beam.as_ref()
+    }
+    /// The beam's spot radius in particle spacings.
+    pub fn cone_radius_spacings(&self) -> Option<f64> {
+        self.beam().map(|b| b.spot_radius / self.dx())
+    }
+    /// A warning when the cone is too narrow for its spacing to resolve the penetration depth
+    /// (under [`RESOLVED_CONE_SPACINGS`]), with what to do; None otherwise.
+    pub fn narrow_cone_warning(&self) -> Option<String> {
+        let r = self.cone_radius_spacings()?;
+        (r < RESOLVED_CONE_SPACINGS).then(|| {
+            format!(
+                "the beam's spot radius is {r:.2} spacings (under {RESOLVED_CONE_SPACINGS}): \
+                 the pool's tip is narrower than a particle and the penetration depth moves with \
+                 numerics.dx (on 4 mm plates from dx to dx/2: 7.5% at 1.2 spacings, 6.4% at 1.6, \
+                 4.7% at 2.0, 2.7% at 2.4); `ebweld converge` gives its error; \
+                 numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings",
+                self.beam().unwrap().spot_radius / RESOLVED_CONE_SPACINGS
+            )
+        })
     }
     /// Top of the highest body (m): the default surface of the beam cone.
     pub fn top(&self) -> f64 {

@@ -116,13 +116,17 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
     }
     if let Some(b) = c.beam() {
         println!(
-            "  beam: {} W x {} absorbed, {} mm/s, spot radius {} mm, depth {} mm",
+            "  beam: {} W x {} absorbed, {} mm/s, spot radius {} mm ({:.2} spacings), depth {} mm",
             b.power,
             b.efficiency,
             b.speed * 1e3,
             b.spot_radius * 1e3,
+            b.spot_radius / c.dx(),
             b.depth * 1e3
         );
+        if let Some(w) = c.narrow_cone_warning() {
+            println!("  warning: {w}");
+        }
     }
     Ok(())
 }

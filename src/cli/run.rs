@@ -45,6 +45,9 @@ pub fn run_case(
             eprintln!("device limits: {}", gpu.describe_limits());
         }
     }
+    if let Some(w) = c.narrow_cone_warning() {
+        eprintln!("warning: {w}");
+    }
     let opts = ebweld::sim::run::RunOptions {
         out: out.clone().into(),
         resume,

@@ -173,3 +173,39 @@ fn check_reports_the_capillary_compression_under_the_metal_model() {
     assert!(line.contains(&format!("{needed:.1} m/s")), "{line}");
     assert!(!run("seed").contains("capillary pressure"));
 }
+
+/// `check` says how many spacings the cone's radius spans and warns under
+/// `ebweld::case::RESOLVED_CONE_SPACINGS` (the narrow cone's 1.2), not at the CI weld's 2.0 or the gap CI's 4.0.
+#[test]
+fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let run = |case: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+            .current_dir(root)
+            .args(["check", case])
+            .output()
+            .expect("run ebweld");
+        assert!(out.status.success(), "check {case} failed");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    };
+    let narrow = run("tests/cases/narrow_cone.toml");
+    let beam = narrow.lines().find(|l| l.contains("beam:")).unwrap();
+    println!("{beam}");
+    assert!(
+        beam.contains("spot radius 0.6 mm (1.20 spacings)"),
+        "{beam}"
+    );
+    let warning = narrow
+        .lines()
+        .find(|l| l.contains("warning:"))
+        .unwrap_or_else(|| panic!("no warning in:\n{narrow}"));
+    println!("{warning}");
+    assert!(
+        warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),
+        "{warning}"
+    );
+    for case in ["cases/iron_nogap_ci.toml", "cases/iron_gap_ci.toml"] {
+        let text = run(case);
+        assert!(!text.contains("warning:"), "{case}:\n{text}");
+    }
+}

@@ -383,7 +383,9 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// and 1575 K at 1.75 mm depth), but inside one coarse cell the fine field spans 1018 to
 /// 2256 K: the pool's tip is narrower than a cell and the coarse particles hold only its mean.
 /// (A first moment cannot help: between two rows the deposit is symmetric.) A quadratic read of
-/// the field across the rows brings 9% to 6.5% only. Run it with --ignored.
+/// the field across the rows brings 9% to 6.5% only. At dx/4 the depth is 2.465 mm: the
+/// changes shrink at order 0.53, so neither level is near the converged depth (order 1.55 with
+/// beam.void = "transmit": 2.072, 2.207, 2.253 mm). Run it with --ignored.
 #[test]
 #[ignore = "known failure: 7.5% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
