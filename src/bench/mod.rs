@@ -65,6 +65,92 @@ impl Report {
         }
         s
     }
+
+    /// Per stage measured at more than one size: the cost per particle at the largest size
+    /// against the smallest (1.0: the stage scales linearly; above: it slows per particle).
+    pub fn scaling(&self) -> Vec<Scaling> {
+        let mut out: Vec<Scaling> = Vec::new();
+        for r in &self.rows {
+            let per = r.seconds / r.particles as f64;
+            let per_pair = (r.pairs > 0).then(|| r.seconds / r.pairs as f64);
+            match out.iter_mut().find(|s| s.what == r.what) {
+                Some(s) => {
+                    if r.particles < s.smallest {
+                        (s.smallest, s.smallest_seconds_per_particle) = (r.particles, per);
+                        s.smallest_seconds_per_pair = per_pair;
+                    }
+                    if r.particles > s.largest {
+                        (s.largest, s.largest_seconds_per_particle) = (r.particles, per);
+                        s.largest_seconds_per_pair = per_pair;
+                    }
+                }
+                None => out.push(Scaling {
+                    what: r.what.clone(),
+                    smallest: r.particles,
+                    largest: r.particles,
+                    smallest_seconds_per_particle: per,
+                    largest_seconds_per_particle: per,
+                    smallest_seconds_per_pair: per_pair,
+                    largest_seconds_per_pair: per_pair,
+                }),
+            }
+        }
+        out.retain(|s| s.largest > s.smallest);
+        out
+    }
+
+    /// [`Report::scaling`] as a table; empty when no stage ran at two sizes.
+    pub fn scaling_table(&self) -> String {
+        let rows = self.scaling();
+        if rows.is_empty() {
+            return String::new();
+        }
+        let mut s = format!(
+            "cost at the largest size against the smallest (ratio 1: linear in the size):\n\
+             {:<34} {:>10} {:>10} {:>12} {:>12} {:>12}\n",
+            "stage", "smallest", "largest", "s/particle", "per particle", "per pair"
+        );
+        for r in rows {
+            let per_pair = r
+                .pair_ratio()
+                .map_or("-".to_owned(), |x| format!("{x:.2}x"));
+            s += &format!(
+                "{:<34} {:>10} {:>10} {:>12.3e} {:>11.2}x {:>12}\n",
+                r.what,
+                r.smallest,
+                r.largest,
+                r.largest_seconds_per_particle,
+                r.ratio(),
+                per_pair
+            );
+        }
+        s
+    }
+}
+
+/// One stage's cost per particle at its smallest and largest measured size.
+#[derive(Debug, Clone, Serialize)]
+pub struct Scaling {
+    pub what: String,
+    pub smallest: u64,
+    pub largest: u64,
+    pub smallest_seconds_per_particle: f64,
+    pub largest_seconds_per_particle: f64,
+    /// per neighbour pair the stage visits (None for a stage without pairs)
+    pub smallest_seconds_per_pair: Option<f64>,
+    pub largest_seconds_per_pair: Option<f64>,
+}
+
+impl Scaling {
+    /// Cost per particle at the largest size over that at the smallest.
+    pub fn ratio(&self) -> f64 {
+        self.largest_seconds_per_particle / self.smallest_seconds_per_particle
+    }
+    /// Cost per pair at the largest size over that at the smallest: the fair measure where the
+    /// pairs per particle differ between the sizes (the dam break's walls and moving share).
+    pub fn pair_ratio(&self) -> Option<f64> {
+        Some(self.largest_seconds_per_pair? / self.smallest_seconds_per_pair?)
+    }
 }
 
 /// Best wall time of `repeats` runs of `f` (which must wait for the GPU).
@@ -349,6 +435,29 @@ pub fn accuracy_plot(rows: &[AccuracyRow], path: &std::path::Path) -> crate::Res
 
 /// The full predictor-corrector flow step on the 3D dam break at spacing dx, timed over
 /// `steps` steps after a warm-up; with the kernel table where the adapter has timestamps.
+/// The 3D dam break's spacing (four significant digits) whose case holds about `n` particles:
+/// bisected on the case's own particle count (walls three spacings thick make it fall short of
+/// dx^-3 scaling).
+pub fn dam_break_dx_for(n: u64) -> crate::Result<f64> {
+    let count = |dx: f64| -> crate::Result<u64> {
+        let text = crate::validation::dambreak3d::case_text(dx, 10.0);
+        Ok(crate::case::from_str(&text, "dam break 3D")?.particles())
+    };
+    // The count falls as dx grows: 962,446 particles at 0.0103 m.
+    let guess = 0.0103 * (962_446.0 / n as f64).cbrt();
+    let (mut lo, mut hi) = (0.5 * guess, 1.5 * guess);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if count(mid)? > n {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let scale = 10f64.powi(3 - hi.log10().floor() as i32);
+    Ok((hi * scale).round() / scale)
+}
+
 pub fn flow_step(
     gpu: &Gpu,
     dx: f64,
@@ -377,15 +486,15 @@ pub fn flow_step(
     let per_particle = sim.nb.list.entries as f64 / n as f64;
     let pairs = (2.0 * mobile as f64 * per_particle) as u64 * done;
     report.push(
-        &format!("flow step (dam break, dx {dx})"),
+        "flow step (3D dam break)",
         n,
         pairs / done.max(1),
         wall / done as f64,
     );
     if let Some(r) = report.rows.last_mut() {
         r.note = Some(format!(
-            "{:.3e} particle-steps/s, {:.3e} simulated s per wall s, {:.3e} interactions/s, \
-             {} moving particles, {} rebuilds in {} steps",
+            "dx = {dx} m: {:.3e} particle-steps/s, {:.3e} simulated s per wall s, \
+             {:.3e} interactions/s, {} moving particles, {} rebuilds in {} steps",
             n as f64 * done as f64 / wall,
             (sim.counters.time - t0) / wall,
             pairs as f64 / wall,
@@ -402,4 +511,31 @@ pub fn flow_step(
     } else {
         "no timestamp queries on this adapter\n".into()
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scaling_compares_the_largest_size_with_the_smallest_per_particle() {
+        let mut r = Report {
+            adapter: "test".into(),
+            rows: Vec::new(),
+            heat_accuracy: Vec::new(),
+        };
+        r.push("density", 1_000_000, 50_000_000, 0.5);
+        r.push("density", 100_000, 4_000_000, 0.04);
+        r.push("density", 10_000_000, 800_000_000, 6.0);
+        r.push("only once", 100_000, 0, 1.0);
+        let s = r.scaling();
+        assert_eq!(s.len(), 1, "a stage measured once has no scaling");
+        assert_eq!((s[0].smallest, s[0].largest), (100_000, 10_000_000));
+        // 6.0 s / 1e7 against 0.04 s / 1e5.
+        assert!((s[0].ratio() - 1.5).abs() < 1e-12, "{}", s[0].ratio());
+        // 6.0 s / 8e8 pairs against 0.04 s / 4e6.
+        assert!((s[0].pair_ratio().unwrap() - 0.75).abs() < 1e-12);
+        let t = r.scaling_table();
+        assert!(t.contains("1.50x") && t.contains("0.75x"), "{t}");
+    }
 }

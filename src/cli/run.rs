@@ -150,6 +150,11 @@ pub fn bench(
         kernel_tables += &ebweld::bench::flow_step(&gpu, 0.02, steps, &mut report, &progress)?;
         let big = if software { 3 } else { 50 };
         kernel_tables += &ebweld::bench::flow_step(&gpu, 0.0103, big, &mut report, &progress)?;
+        // Each size past two million: the dam break at about that many particles.
+        for &n in sizes.iter().filter(|&&n| n > 2_000_000) {
+            let dx = ebweld::bench::dam_break_dx_for(n)?;
+            kernel_tables += &ebweld::bench::flow_step(&gpu, dx, big, &mut report, &progress)?;
+        }
     }
     if report.rows.len() > first {
         let rest = ebweld::bench::Report {
@@ -160,6 +165,7 @@ pub fn bench(
         print!("{}", rest.table());
     }
     print!("{kernel_tables}");
+    print!("{}", report.scaling_table());
     if wants("accuracy") {
         let resolutions: &[u32] = if software {
             &[5, 10, 20]
@@ -178,7 +184,9 @@ pub fn bench(
         println!("plot: {}", plot.display());
     }
     if let Some(path) = json {
-        let text = serde_json::to_string_pretty(&report).unwrap();
+        let mut value = serde_json::to_value(&report).unwrap();
+        value["scaling"] = serde_json::to_value(report.scaling()).unwrap();
+        let text = serde_json::to_string_pretty(&value).unwrap();
         ebweld::output::write_atomic(std::path::Path::new(&path), text.as_bytes())?;
     }
     Ok(())
