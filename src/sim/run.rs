@@ -192,6 +192,8 @@ fn summary_at(
         }),
         probes: sim.probes.series.clone(),
         warnings: sim.counters.warnings,
+        cone_radius_spacings: sim.case.cone_radius_spacings(),
+        narrow_cone_warning: sim.case.narrow_cone_warning(),
         kernel_seconds: timer.map(|timer| {
             timer
                 .profile()

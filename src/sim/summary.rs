@@ -114,6 +114,12 @@ pub struct Summary {
     pub probes: Vec<ProbeSeries>,
     /// what went wrong without stopping the run
     pub warnings: super::fault::Warnings,
+    /// the beam's spot radius in particle spacings, when there is a beam
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cone_radius_spacings: Option<f64>,
+    /// when that radius is too few spacings to resolve the penetration depth: why and what to do
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub narrow_cone_warning: Option<String>,
     /// GPU time per kernel (s), where the adapter has timestamp queries
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
@@ -191,6 +197,9 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     r += &format!("adapter: {}\n", s.adapter);
     if let Some(w) = &s.weld {
         r += &weld_lines(w);
+    }
+    if let Some(w) = &s.narrow_cone_warning {
+        r += &format!("warning: {w}\n");
     }
     if s.energy.outflow_mass > 0.0 {
         r += &format!(

@@ -204,6 +204,36 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),
         "{warning}"
     );
+    // `run` warns as it starts, and its report and summary.json carry the radius and warning.
+    let out = std::env::temp_dir().join("ebweld_narrow_cone_warning");
+    let o = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+        .current_dir(root)
+        .args(["run", "tests/cases/narrow_cone.toml", "--quiet", "--out"])
+        .arg(&out)
+        .args(["--set", "numerics.end_time=0.01"])
+        .output()
+        .expect("run ebweld");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let (stdout, stderr) = (
+        String::from_utf8_lossy(&o.stdout),
+        String::from_utf8_lossy(&o.stderr),
+    );
+    assert!(
+        stderr.contains("warning: the beam's spot radius is 1.20 spacings"),
+        "{stderr}"
+    );
+    assert!(
+        stdout.contains("warning: the beam's spot radius is 1.20 spacings"),
+        "{stdout}"
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    let r = summary["cone_radius_spacings"].as_f64().unwrap();
+    assert!((r - 1.2).abs() < 1e-9, "{r}");
+    assert!(summary["narrow_cone_warning"]
+        .as_str()
+        .unwrap()
+        .contains("3.000e-4 m"));
     for case in ["cases/iron_nogap_ci.toml", "cases/iron_gap_ci.toml"] {
         let text = run(case);
         assert!(!text.contains("warning:"), "{case}:\n{text}");
