@@ -15,6 +15,28 @@ fn check(path: &std::path::Path) -> (i32, String) {
     )
 }
 
+/// The first line of `text` that contains `what` (printed), or a panic showing `text`.
+fn line_with<'a>(text: &'a str, what: &str) -> &'a str {
+    let line = text
+        .lines()
+        .find(|l| l.contains(what))
+        .unwrap_or_else(|| panic!("no line with {what:?} in:\n{text}"));
+    println!("{line}");
+    line
+}
+
+/// `ebweld check ARGS...` from the repository root, which must succeed: its stdout.
+fn check_ok(args: &[&str]) -> String {
+    let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .arg("check")
+        .args(args)
+        .output()
+        .expect("run ebweld");
+    assert!(out.status.success(), "check {args:?} failed");
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
 #[test]
 fn broken_cases_are_refused_with_the_key_named() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/cases/broken");
@@ -137,14 +159,11 @@ fn a_bench_size_past_the_adapters_binding_is_refused() {
 fn check_reports_the_capillary_compression_under_the_metal_model() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let run = |model: &str| {
-        let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
-            .current_dir(root)
-            .args(["check", "cases/iron_gap_ci.toml", "--set"])
-            .arg(format!("flow.model={model}"))
-            .output()
-            .expect("run ebweld");
-        assert!(out.status.success(), "check failed");
-        String::from_utf8_lossy(&out.stdout).into_owned()
+        check_ok(&[
+            "cases/iron_gap_ci.toml",
+            "--set",
+            &format!("flow.model={model}"),
+        ])
     };
     let text = std::fs::read_to_string(root.join("cases/iron_gap_ci.toml")).unwrap();
     let text = ebweld::study::keys::set_word(&text, "flow.model", "metal").unwrap();
@@ -160,11 +179,7 @@ fn check_reports_the_capillary_compression_under_the_metal_model() {
     let swing = pressure / (rho * c0 * c0);
     let needed = (pressure / (0.01 * rho)).sqrt();
     let metal = run("metal");
-    let line = metal
-        .lines()
-        .find(|l| l.contains("capillary pressure"))
-        .unwrap_or_else(|| panic!("no capillary line in:\n{metal}"));
-    println!("{line}");
+    let line = line_with(&metal, "capillary pressure");
     assert!(
         line.contains(&format!("{:.3} kPa", pressure * 1e-3)),
         "{line}"
@@ -175,31 +190,19 @@ fn check_reports_the_capillary_compression_under_the_metal_model() {
 }
 
 /// `check` says how many spacings the cone's radius spans and warns under
-/// `ebweld::case::RESOLVED_CONE_SPACINGS` (the narrow cone's 1.2), not at the CI weld's 2.0 or the gap CI's 4.0.
+/// `ebweld::case::RESOLVED_CONE_SPACINGS` (the narrow cone's 1.2), not at the no-gap CI weld's
+/// 2.0 or the gap CI weld's 4.0.
 #[test]
 fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    let run = |case: &str| {
-        let out = Command::new(env!("CARGO_BIN_EXE_ebweld"))
-            .current_dir(root)
-            .args(["check", case])
-            .output()
-            .expect("run ebweld");
-        assert!(out.status.success(), "check {case} failed");
-        String::from_utf8_lossy(&out.stdout).into_owned()
-    };
+    let run = |case: &str| check_ok(&[case]);
     let narrow = run("tests/cases/narrow_cone.toml");
-    let beam = narrow.lines().find(|l| l.contains("beam:")).unwrap();
-    println!("{beam}");
+    let beam = line_with(&narrow, "beam:");
     assert!(
         beam.contains("spot radius 0.6 mm (1.20 spacings)"),
         "{beam}"
     );
-    let warning = narrow
-        .lines()
-        .find(|l| l.contains("warning:"))
-        .unwrap_or_else(|| panic!("no warning in:\n{narrow}"));
-    println!("{warning}");
+    let warning = line_with(&narrow, "warning:");
     assert!(
         warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),
         "{warning}"
