@@ -93,6 +93,9 @@ pub fn converge(
             );
         }
     }
+    if let Some(w) = study.narrow_cone_warning() {
+        println!("warning: {w}");
+    }
     if let Some(target) = opts.target_error {
         match study.recommended_dx_m {
             Some(dx) => println!(

@@ -41,6 +41,9 @@ pub struct Level {
     pub particles: u64,
     pub wall_time_s: f64,
     pub answers: BTreeMap<String, f64>,
+    /// the beam's spot radius over this level's dx
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cone_radius_spacings: Option<f64>,
 }
 
 #[derive(Debug, Clone, Serialize)]
@@ -153,6 +156,23 @@ impl Study {
         }
     }
 
+    /// A warning when the finest level's cone is under [`RESOLVED_CONE_SPACINGS`] spacings:
+    /// the depths then come from levels whose pool tip is narrower than a particle.
+    pub fn narrow_cone_warning(&self) -> Option<String> {
+        use crate::case::RESOLVED_CONE_SPACINGS;
+        let finest = self.levels.last()?;
+        let r = finest.cone_radius_spacings?;
+        (r < RESOLVED_CONE_SPACINGS).then(|| {
+            format!(
+                "the beam's spot radius is {r:.2} spacings at the finest level (under \
+                 {RESOLVED_CONE_SPACINGS}): the pool's tip is narrower than a particle and the \
+                 depth converges slowly (order 0.53 on the narrow-cone plates); a finest level \
+                 of dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings",
+                finest.dx_m * r / RESOLVED_CONE_SPACINGS
+            )
+        })
+    }
+
     fn analyse(&mut self) {
         self.extrapolated.clear();
         for key in ANSWERS {
@@ -214,7 +234,11 @@ impl Study {
 
     fn write(&self, out: &Path) -> Result<()> {
         let json = out.join("converge.json");
-        let text = serde_json::to_string_pretty(self).map_err(|e| Error::Other(e.to_string()))?;
+        let mut value = serde_json::to_value(self).map_err(|e| Error::Other(e.to_string()))?;
+        if let Some(w) = self.narrow_cone_warning() {
+            value["narrow_cone_warning"] = w.into();
+        }
+        let text = serde_json::to_string_pretty(&value).map_err(|e| Error::Other(e.to_string()))?;
         crate::output::write_atomic(&json, text.as_bytes())?;
         let mut csv = String::from("level,dx_m,particles,wall_time_s");
         for k in ANSWERS {
@@ -254,7 +278,7 @@ pub fn spacings(dx: f64, ratio: f64, levels: usize) -> Vec<f64> {
     (0..levels).map(|k| dx / ratio.powi(k as i32)).collect()
 }
 
-fn level_of(p: &Point) -> Level {
+fn level_of(p: &Point, spot_radius: Option<f64>) -> Level {
     let w = &p.weld;
     let mut answers = BTreeMap::new();
     answers.insert("penetration_depth_m".into(), w.penetration_depth_m);
@@ -274,6 +298,7 @@ fn level_of(p: &Point) -> Level {
         particles: p.particles,
         wall_time_s: p.wall_s,
         answers,
+        cone_radius_spacings: spot_radius.map(|r| r / p.values[0]),
     }
 }
 
@@ -337,7 +362,9 @@ pub fn converge(
             p.weld.penetration_depth_m * 1e3,
             p.wall_s
         ));
-        study.levels.push(level_of(&p));
+        study
+            .levels
+            .push(level_of(&p, base.beam().map(|b| b.spot_radius)));
         study.analyse();
         study.write(out)?;
         // With a target error (and not a shard), stop at the first level that meets it.

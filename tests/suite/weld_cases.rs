@@ -473,6 +473,23 @@ fn converge_reports_levels_extrapolation_and_error() {
     let png = image::open(out.join("converge.png")).unwrap();
     assert!(png.width() >= 1000, "two panels side by side");
     assert!(text.contains("observed order"));
+    // R = 0.6 mm is 1.2 spacings at the coarsest level and 1.2 x 1.26^2 = 1.90 at the finest:
+    // each level records it, and the study warns that its cone is under two spacings.
+    for (k, l) in levels.iter().enumerate() {
+        let r = l["cone_radius_spacings"].as_f64().unwrap();
+        assert!(
+            (r - 1.2 * ratio.powi(k as i32)).abs() < 1e-9,
+            "level {k}: {r}"
+        );
+    }
+    assert!(
+        text.contains("warning: the beam's spot radius is 1.90 spacings at the finest level"),
+        "{text}"
+    );
+    assert!(json["narrow_cone_warning"]
+        .as_str()
+        .unwrap()
+        .contains("3.000e-4 m"));
     // The same command again keeps the finished levels: nothing runs, the answers stay.
     let again = Command::new(env!("CARGO_BIN_EXE_ebweld"))
         .current_dir(root())
