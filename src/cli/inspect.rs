@@ -121,7 +121,7 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             b.efficiency,
             b.speed * 1e3,
             b.spot_radius * 1e3,
-            b.spot_radius / c.dx(),
+            c.cone_radius_spacings().unwrap_or_default(),
             b.depth * 1e3
         );
         if let Some(w) = c.narrow_cone_warning() {
