@@ -188,12 +188,25 @@ pub struct Beam {
 }
 
 /// Where metal in the cone has evaporated, its share of the power goes to the metal left in the
-/// cone (`share`) or passes through the void (`transmit`, booked as transmitted).
+/// cone (`share`), passes through the void (`transmit`, booked as transmitted) or goes to the
+/// metal around the cavity it left, within a kernel's reach (`wall`, beam_wall.wgsl).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum BeamVoid {
     Share,
     Transmit,
+    Wall,
+}
+
+impl BeamVoid {
+    /// The key's value as a case writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            BeamVoid::Share => "share",
+            BeamVoid::Transmit => "transmit",
+            BeamVoid::Wall => "wall",
+        }
+    }
 }
 
 fn default_void() -> BeamVoid {

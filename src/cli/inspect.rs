@@ -116,13 +116,15 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
     }
     if let Some(b) = c.beam() {
         println!(
-            "  beam: {} W x {} absorbed, {} mm/s, spot radius {} mm ({:.2} spacings), depth {} mm",
+            "  beam: {} W x {} absorbed, {} mm/s, spot radius {} mm ({:.2} spacings), depth {} mm; \
+             where the cone's metal has boiled off: \"{}\"",
             b.power,
             b.efficiency,
             b.speed * 1e3,
             b.spot_radius * 1e3,
             c.cone_radius_spacings().unwrap_or_default(),
-            b.depth * 1e3
+            b.depth * 1e3,
+            b.void.name()
         );
         if let Some(w) = c.narrow_cone_warning() {
             println!("  warning: {w}");

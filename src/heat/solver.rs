@@ -36,6 +36,9 @@ struct Kernels {
     coefficients: Rc<Kernel>,
     relinearise: Rc<Kernel>,
     beam_share: Rc<Kernel>,
+    beam_share_sum: Rc<Kernel>,
+    /// beam.void = "wall": the weights at evaporated particles, then the wall's shares
+    beam_wall: [Rc<Kernel>; 2],
     ledger: PerMode<Ledger, Rc<Kernel>>,
     time_error: Rc<Kernel>,
     update: Rc<Kernel>,
@@ -58,6 +61,8 @@ struct Bound {
     state: Bindings,
     state_first: Bindings,
     beam_share: Bindings,
+    beam_share_sum: Bindings,
+    beam_wall: [PairBindings; 2],
     ledger: PerMode<Ledger, Bindings>,
     time_error: Bindings,
     update: Bindings,
@@ -84,6 +89,8 @@ struct Bound {
 pub struct HeatSolver {
     n: u32,
     kind: Kind,
+    /// beam.void = "wall" (beam_wall.wgsl)
+    void_wall: bool,
     max_iterations: u32,
     max_passes: u32,
     /// passes stop once T(H) and the solved T agree to this (K)
@@ -149,6 +156,8 @@ impl HeatSolver {
             ),
             relinearise: gpu.kernel("heat_relinearise", &[]),
             beam_share: gpu.kernel("beam_share", &[]),
+            beam_share_sum: gpu.kernel("beam_share", &[("SUM", 1.0)]),
+            beam_wall: [1.0, 2.0].map(|pass| gpu.kernel("beam_wall", &[("PASS", pass)])),
             ledger: PerMode::new(|m: Ledger| {
                 gpu.kernel("heat_ledger", &[("MODE", m.value() as f64)])
             }),
@@ -173,6 +182,9 @@ impl HeatSolver {
         HeatSolver {
             n,
             kind: case.spec.numerics.heat_solver,
+            void_wall: case
+                .beam()
+                .is_some_and(|b| b.void == crate::case::spec::BeamVoid::Wall),
             max_iterations: case.spec.numerics.max_iterations,
             max_passes: case.spec.numerics.nonlinear_passes,
             pass_tolerance: case.spec.numerics.pass_tolerance as f32,
@@ -253,6 +265,8 @@ impl HeatSolver {
             ("near_removed", (&self.z).into()),
             ("p", (&self.p).into()),
             ("q", (&self.q).into()),
+            // scratch until the step's first solve (beam_wall.wgsl)
+            ("wall_weight", (&self.q).into()),
         ]);
         pool
     }
@@ -274,6 +288,8 @@ impl HeatSolver {
             state: one(&k.state),
             state_first: one(&k.state_first),
             beam_share: one(&k.beam_share),
+            beam_share_sum: one(&k.beam_share_sum),
+            beam_wall: [0, 1].map(|r| nb.list.bind_pairs(gpu, &k.beam_wall[r], &pool)),
             ledger: k.ledger.map(|k| one(k)),
             time_error: one(&k.time_error),
             update: one(&k.update),

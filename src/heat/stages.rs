@@ -4,7 +4,8 @@
 //! WGSL file, a variant here with its name, its entry in a list and its arm in `record`.
 //!
 //! ```text
-//! step:    OPENING (AFTER_FLOW: the step covers the flow time since the last)
+//! step:    OPENING (AFTER_FLOW: the step covers the flow time since the last; WALL: with
+//!          beam.void = "wall")
 //!          passes: FIRST_PASS or LATER_PASS, solve (first pass: SOLVE_START_GUESS for CG,
 //!                  SOLVE_START for Jacobi; later: SOLVE_START_LATER; then CG_ITERATION or
 //!                  JACOBI_ITERATION in batches until converged), PASS_END
@@ -21,6 +22,13 @@ pub enum Stage {
     Ledger(Ledger),
     /// each particle's share of the beam's power (beam_share.wgsl)
     BeamShare,
+    /// beam.void = "wall": each evaporated particle's share over the metal around it
+    /// (beam_wall.wgsl, PASS 1)
+    BeamWallWeight,
+    /// the metal around the cavity takes it (PASS 2)
+    BeamWall,
+    /// the shares' sum, the partials the ledger folds (beam_share.wgsl, SUM)
+    BeamShareSum,
     /// T(H), the capacities and the phase of each particle (heat_state.wgsl)
     State,
     /// the same at a step's first pass, the capacity the secant over the predicted change
@@ -80,6 +88,9 @@ impl crate::gpu::stages::Stage for Stage {
             Stage::Ledger(Ledger::FlowTime) => "heat_ledger:flow_time",
             Stage::Ledger(Ledger::TimeError) => "heat_ledger:time_error",
             Stage::BeamShare => "beam_share",
+            Stage::BeamWallWeight => "beam_wall:weight",
+            Stage::BeamWall => "beam_wall",
+            Stage::BeamShareSum => "beam_share:sum",
             Stage::State => "heat_state",
             Stage::StateFirst => "heat_state:first",
             Stage::Coefficients => "heat_coefficients",
@@ -121,6 +132,22 @@ pub const OPENING: &[Stage] = &[Stage::BeamShare, Stage::Ledger(Ledger::BeamIn)]
 pub const OPENING_AFTER_FLOW: &[Stage] = &[
     Stage::Ledger(Ledger::FlowTime),
     Stage::BeamShare,
+    Stage::Ledger(Ledger::BeamIn),
+];
+/// With beam.void = "wall": the shares of evaporated particles moved to the cavity's wall.
+pub const OPENING_WALL: &[Stage] = &[
+    Stage::BeamShare,
+    Stage::BeamWallWeight,
+    Stage::BeamWall,
+    Stage::BeamShareSum,
+    Stage::Ledger(Ledger::BeamIn),
+];
+pub const OPENING_WALL_AFTER_FLOW: &[Stage] = &[
+    Stage::Ledger(Ledger::FlowTime),
+    Stage::BeamShare,
+    Stage::BeamWallWeight,
+    Stage::BeamWall,
+    Stage::BeamShareSum,
     Stage::Ledger(Ledger::BeamIn),
 ];
 /// The first pass's system: conductances once a step, at its start.

@@ -202,6 +202,11 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         beam.contains("spot radius 0.6 mm (1.20 spacings)"),
         "{beam}"
     );
+    // and what the beam does where the cone's metal has boiled off (beam.void)
+    assert!(beam.ends_with("boiled off: \"share\""), "{beam}");
+    let wall = check_ok(&["tests/cases/narrow_cone.toml", "--set", "beam.void=wall"]);
+    let beam = line_with(&wall, "beam:");
+    assert!(beam.ends_with("boiled off: \"wall\""), "{beam}");
     let warning = line_with(&narrow, "warning:");
     assert!(
         warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),

@@ -401,3 +401,95 @@ heat_dt = 1e-4
         assert!(mass_error < 1e-5, "cone mass off by {mass_error:.2e}");
     }
 }
+
+/// beam.void = "wall" once metal has boiled off: every evaporated particle's share of the cone
+/// goes to the metal within its kernel, in proportion to m_k W, and the rest keep their own;
+/// the GPU's shares against the same sums in f64, and the shares' total against the whole cone's.
+#[test]
+fn with_void_wall_the_cavity_wall_takes_the_share_of_what_boiled_off() {
+    use ebweld::sph::kernel;
+    let gpu = common::gpu();
+    // dx divides the block, so that every lattice cell is dx on a side.
+    let text =
+        iron_block(3000.0, 2.5e-4, 0.1).replace("speed = 0.01", "speed = 0.0\nvoid = \"wall\"");
+    let c = case::from_str(&text, "wall.toml").unwrap();
+    let (h, dx, rho) = (c.h, c.dx(), c.materials[0].solid_density);
+    let b = c.beam().unwrap().clone();
+    let mut sim = Simulation::new(&gpu, c).unwrap();
+    let mut steps = 0;
+    while sim.counters.removed < 4 {
+        let dt = sim.heat_dt();
+        sim.step(&gpu, dt, None).unwrap();
+        steps += 1;
+        assert!(steps < 400, "no metal boiled off in {steps} steps");
+    }
+    // The shares of the next step are computed at its start, from this state.
+    let s = sim.snapshot(&gpu);
+    let dt = sim.heat_dt();
+    sim.step(&gpu, dt, None).unwrap();
+    let got = sim.beam_shares(&gpu);
+    let n = s.len();
+    let cone_volume = std::f64::consts::PI * b.spot_radius * b.spot_radius * b.depth / 3.0;
+    let own: Vec<f64> = (0..n)
+        .map(|i| {
+            let p = s.pos[i];
+            let c = [p[0] - b.start[0], p[1] - b.start[1], p[2]];
+            let v = cone::cone_box_volume(
+                b.spot_radius,
+                b.depth,
+                c.map(|v| v - 0.5 * dx),
+                c.map(|v| v + 0.5 * dx),
+            );
+            s.mass[i] * v / (dx * dx * dx)
+        })
+        .collect();
+    let dist = |i: usize, j: usize| {
+        let (a, b) = (s.pos[i], s.pos[j]);
+        ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+    };
+    let mut expected: Vec<f64> = (0..n)
+        .map(|i| if s.removed(i) { 0.0 } else { own[i] })
+        .collect();
+    let (mut voids, mut moved) = (0, 0.0);
+    for j in (0..n).filter(|&j| s.removed(j) && own[j] > 0.0) {
+        let around: Vec<(usize, f64)> = (0..n)
+            .filter(|&k| !s.removed(k) && k != j)
+            .map(|k| (k, s.mass[k] * kernel::w(dist(j, k), h)))
+            .filter(|&(_, w)| w > 0.0)
+            .collect();
+        let sum: f64 = around.iter().map(|a| a.1).sum();
+        voids += 1;
+        if sum > 0.0 {
+            moved += own[j];
+            for (k, w) in around {
+                expected[k] += own[j] * w / sum;
+            }
+        }
+    }
+    let total: f64 = expected.iter().sum();
+    let l1: f64 = got
+        .iter()
+        .zip(&expected)
+        .map(|(g, e)| (g - e).abs())
+        .sum::<f64>()
+        / total;
+    let got_total: f64 = got.iter().sum();
+    let cone_mass = rho * cone_volume;
+    let removed_kept: f64 = (0..n).filter(|&i| s.removed(i)).map(|i| got[i]).sum();
+    println!(
+        "after {steps} steps {} particles boiled off, {voids} of them in the cone; their share \
+         {:.3e} kg of the cone's {:.3e} kg goes to the wall: GPU shares against f64, L1 {l1:.2e} \
+         of the total; total {got_total:.4e} kg against {total:.4e}",
+        sim.counters.removed, moved, cone_mass
+    );
+    assert!(
+        voids > 0 && moved > 0.0,
+        "no evaporated particle in the cone"
+    );
+    assert!(l1 < 1e-4, "wall shares off by {l1:.2e}");
+    assert_eq!(removed_kept, 0.0, "an evaporated particle kept a share");
+    assert!(
+        (got_total / cone_mass - 1.0).abs() < 1e-4,
+        "shares total {got_total:.4e} kg, cone {cone_mass:.4e} kg"
+    );
+}

@@ -104,12 +104,7 @@ impl HeatSolver {
         self.refresh(gpu, st, nb);
         let mut stats = StepStats::default();
         let mut rec = Recorder::new(gpu, timer);
-        let opening = if self.owns_clock {
-            stages::OPENING
-        } else {
-            stages::OPENING_AFTER_FLOW
-        };
-        self.run(&mut rec, opening);
+        self.run(&mut rec, self.opening());
         for pass in 0..self.max_passes {
             let system = if pass == 0 {
                 stages::FIRST_PASS
@@ -154,6 +149,17 @@ impl HeatSolver {
         stats
     }
 
+    /// The step's opening: the beam's shares (moved to the cavity's wall with beam.void =
+    /// "wall") and the ledger, after the flow steps' time when flow owns the clock.
+    pub(super) fn opening(&self) -> &'static [Stage] {
+        match (self.void_wall, self.owns_clock) {
+            (false, true) => stages::OPENING,
+            (false, false) => stages::OPENING_AFTER_FLOW,
+            (true, true) => stages::OPENING_WALL,
+            (true, false) => stages::OPENING_WALL_AFTER_FLOW,
+        }
+    }
+
     /// One iteration of the configured linear solver.
     pub(super) fn iteration(&self) -> &'static [Stage] {
         match self.kind {
@@ -174,6 +180,9 @@ impl HeatSolver {
             Stage::Ledger(m) => rec.dispatch_groups(&k.ledger[m], &b.ledger[m], (1, 1, 1)),
             Stage::Reduce(m) => rec.dispatch_groups(&k.cg_reduce[m], &b.cg_reduce[m], (1, 1, 1)),
             Stage::BeamShare => rec.dispatch_reduce(&k.beam_share, &b.beam_share, n),
+            Stage::BeamWallWeight => b.beam_wall[0].record(rec, &k.beam_wall[0]),
+            Stage::BeamWall => b.beam_wall[1].record(rec, &k.beam_wall[1]),
+            Stage::BeamShareSum => rec.dispatch_reduce(&k.beam_share_sum, &b.beam_share_sum, n),
             Stage::State => rec.dispatch(&k.state, &b.state, n),
             Stage::StateFirst => rec.dispatch(&k.state_first, &b.state_first, n),
             Stage::Coefficients => b.coefficients.record(rec, &k.coefficients),
