@@ -32,7 +32,7 @@ enum Command {
     /// Validate a case file and print what it resolves to, without running it
     Check {
         case: String,
-        /// Override a numeric case key, KEY=VALUE, as `run --set` does (repeatable)
+        /// Override a case key, KEY=VALUE (a number or a word), as `run --set` does (repeatable)
         #[arg(long)]
         set: Vec<String>,
     },
@@ -49,7 +49,7 @@ enum Command {
         /// Time every GPU kernel and print where the time went
         #[arg(long)]
         profile: bool,
-        /// Override a numeric case key, KEY=VALUE, e.g. numerics.dx=0.00025 (repeatable)
+        /// Override a case key, KEY=VALUE: a number (numerics.dx=0.00025) or a word (beam.void=wall) (repeatable)
         #[arg(long)]
         set: Vec<String>,
         /// Continue from the newest valid checkpoint in the output directory (the same case
@@ -70,7 +70,7 @@ enum Command {
         /// Join the shard CSVs in these directories instead of running
         #[arg(long, num_args = 1..)]
         merge: Vec<String>,
-        /// Override a numeric case key for every point, KEY=VALUE (repeatable)
+        /// Override a case key (a number or a word) for every point, KEY=VALUE (repeatable)
         #[arg(long)]
         set: Vec<String>,
         /// Directory for the map and the runs' outputs
@@ -92,7 +92,7 @@ enum Command {
         /// is below this, and say which dx to use
         #[arg(long)]
         target_error: Option<f64>,
-        /// Override a numeric case key for every level, KEY=VALUE (repeatable)
+        /// Override a case key (a number or a word) for every level, KEY=VALUE (repeatable)
         #[arg(long)]
         set: Vec<String>,
         /// Run only the K-th of N parts of the levels (1-based)
@@ -120,7 +120,7 @@ enum Command {
         /// Most runs
         #[arg(long, default_value_t = 12)]
         max_runs: usize,
-        /// Override a numeric case key for every run, KEY=VALUE (repeatable)
+        /// Override a case key (a number or a word) for every run, KEY=VALUE (repeatable)
         #[arg(long)]
         set: Vec<String>,
         #[arg(long, default_value = "tune")]

@@ -382,10 +382,15 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// temperatures match the means of the fine particles in their cells (within 5%, e.g. 1650 K
 /// and 1575 K at 1.75 mm depth), but inside one coarse cell the fine field spans 1018 to
 /// 2256 K: the pool's tip is narrower than a cell and the coarse particles hold only its mean.
-/// (A first moment cannot help: between two rows the deposit is symmetric.) A quadratic read of
-/// the field across the rows brings 9% to 6.5% only. At dx/4 the depth is 2.465 mm: the
-/// changes shrink at order 0.53, so neither level is near the converged depth (order 1.55 with
-/// beam.void = "transmit": 2.072, 2.207, 2.253 mm). Run it with --ignored.
+/// The fine run's cell means read on the coarse lattice give the coarse run's depth, not the
+/// fine run's (1.711 mm against 1.727: the next test), so no read of the coarse particles can
+/// find the fine depth. (A first moment cannot help: between two rows the deposit is
+/// symmetric.) A quadratic read of the field across the rows brings 9% to 6.5% only; a
+/// second-order deconvolution of the cell means (phi - 1/24 of the lattice Laplacian) moves
+/// the coarse depth by 0.015 mm. At dx/4 the depth is 2.465 mm: the changes shrink at order
+/// 0.53, so neither level is near the converged depth (order 1.55 with beam.void = "transmit":
+/// 2.072, 2.207, 2.253 mm; 0.71 with "wall": 2.078, 2.211, 2.292 mm, 6.0% from dx to dx/2).
+/// Run it with --ignored.
 #[test]
 #[ignore = "known failure: 7.5% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
@@ -414,6 +419,76 @@ fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
         rel * 100.0
     );
     assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
+}
+
+/// Why the narrow cone's coarse depth is short, measured: the coarse run is right about what it
+/// holds, each particle's cell mean. The narrow-cone plates at 900 W with boiling out of reach
+/// (no keyhole, so both levels solve the same problem) at dx and dx/2; the fine run's peak
+/// enthalpies averaged over each coarse cell and read on the coarse lattice, as the coarse run's
+/// own are, give the coarse run's depth, not the fine run's. The depth that the fine run reads
+/// lies inside a coarse cell whose mean stays below the fused threshold.
+#[test]
+fn narrow_cone_coarse_particles_hold_the_fine_runs_cell_means() {
+    use ebweld::sim::Simulation;
+    let gpu = common::gpu();
+    let text = std::fs::read_to_string(root().join("tests/cases/narrow_cone.toml"))
+        .unwrap()
+        .replace("material = \"iron\"", "material = \"iron_no_boil\"")
+        .replace("power = 1500.0", "power = 900.0")
+        + "\n[materials.iron_no_boil]\nbase = \"iron\"\nboiling_temperature = 30000.0\n";
+    let run = |dx: f64| {
+        let t = ebweld::study::keys::set(&text, "numerics.dx", dx).unwrap();
+        let c = case::from_str(&t, "narrow_cone_no_boil.toml").unwrap();
+        let end = c.spec.numerics.end_time;
+        let mut sim = Simulation::new(&gpu, c.clone()).unwrap();
+        sim.advance_to(&gpu, end, None, &mut |_| {}).unwrap();
+        assert_eq!(sim.counters.removed, 0, "metal boiled off at dx = {dx}");
+        let s = sim.snapshot(&gpu);
+        let beam = beam_track(&c, end).unwrap();
+        let depth = ebweld::weld::measure(&c, &s, &beam, 0.0, 0.0).penetration_depth_m;
+        (c, s, depth)
+    };
+    let (coarse_case, coarse, coarse_depth) = run(0.0005);
+    let (_, fine, fine_depth) = run(0.00025);
+    // Each coarse cell: the mean of the fine particles' peak enthalpies inside it.
+    let dx = coarse_case.dx();
+    let o = coarse_case.domain_min;
+    let cell = |p: [f64; 3]| [0, 1, 2].map(|a| ((p[a] - o[a]) / dx).floor() as i64);
+    let mut sums: std::collections::HashMap<[i64; 3], (f64, f64)> = Default::default();
+    for (p, (&h, &m)) in fine
+        .pos
+        .iter()
+        .zip(fine.peak_enthalpy.iter().zip(&fine.mass))
+    {
+        let e = sums.entry(cell(*p)).or_default();
+        e.0 += h * m;
+        e.1 += m;
+    }
+    let mut means = coarse.clone();
+    for (i, p) in coarse.pos.iter().enumerate() {
+        let (hm, m) = sums[&cell(*p)];
+        means.peak_enthalpy[i] = hm / m;
+    }
+    let end = coarse_case.spec.numerics.end_time;
+    let beam = beam_track(&coarse_case, end).unwrap();
+    let means_depth =
+        ebweld::weld::measure(&coarse_case, &means, &beam, 0.0, 0.0).penetration_depth_m;
+    let rel = (coarse_depth / means_depth - 1.0).abs();
+    println!(
+        "narrow cone at 900 W, no boiling: depth {:.3} mm at dx = 0.5 mm, {:.3} mm at dx/2 \
+         ({:.1}% apart); the dx/2 run's cell means read on the dx lattice: {:.3} mm, {:.1}% from \
+         the dx run",
+        coarse_depth * 1e3,
+        fine_depth * 1e3,
+        (coarse_depth / fine_depth - 1.0).abs() * 100.0,
+        means_depth * 1e3,
+        rel * 100.0
+    );
+    assert!(
+        rel <= 0.02,
+        "the coarse run is {:.1}% from the fine run's cell means",
+        rel * 100.0
+    );
 }
 
 /// `ebweld converge` as a user runs it: three levels, every answer per level with its cost, the
