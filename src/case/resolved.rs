@@ -79,6 +79,13 @@ pub struct Case {
 /// (2026-12-24): the depth is decided at the cone's tip, about a third of its radius wide.
 pub const RESOLVED_CONE_SPACINGS: f64 = 2.0;
 
+/// A cone of `spacings` spot radii per spacing is under [`RESOLVED_CONE_SPACINGS`], beyond
+/// rounding: a spacing reached through a ratio (converge's levels, `--ratio 1.41421356`) lands a
+/// few parts in 1e9 off 2.0.
+pub fn cone_under_resolved(spacings: f64) -> bool {
+    spacings < RESOLVED_CONE_SPACINGS * (1.0 - 1e-6)
+}
+
 impl Case {
     pub fn dx(&self) -> f64 {
         self.spec.numerics.dx
@@ -119,7 +126,7 @@ impl Case {
     pub fn narrow_cone_warning(&self) -> Option<String> {
         let spot_radius = self.beam()?.spot_radius;
         let r = spot_radius / self.dx();
-        (r < RESOLVED_CONE_SPACINGS).then(|| {
+        cone_under_resolved(r).then(|| {
             format!(
                 "the beam's spot radius is {r:.2} spacings (under {RESOLVED_CONE_SPACINGS}): \
                  the pool's tip is narrower than a particle and the penetration depth moves with \

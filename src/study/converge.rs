@@ -159,10 +159,10 @@ impl Study {
     /// A warning when the finest level's cone is under [`RESOLVED_CONE_SPACINGS`] spacings:
     /// the depths then come from levels whose pool tip is narrower than a particle.
     pub fn narrow_cone_warning(&self) -> Option<String> {
-        use crate::case::RESOLVED_CONE_SPACINGS;
+        use crate::case::{cone_under_resolved, RESOLVED_CONE_SPACINGS};
         let finest = self.levels.last()?;
         let r = finest.cone_radius_spacings?;
-        (r < RESOLVED_CONE_SPACINGS).then(|| {
+        cone_under_resolved(r).then(|| {
             format!(
                 "the beam's spot radius is {r:.2} spacings at the finest level (under \
                  {RESOLVED_CONE_SPACINGS}): the pool's tip is narrower than a particle and the \

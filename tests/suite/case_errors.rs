@@ -246,4 +246,12 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         let text = run(case);
         assert!(!text.contains("warning:"), "{case}:\n{text}");
     }
+    // A spacing that a ratio gave, a few parts in 1e9 off 0.5 mm (1 mm / 1.41421356^2): the
+    // 1 mm cone is 2 spacings, not "2.00 spacings (under 2)".
+    let text = check_ok(&[
+        "cases/iron_nogap.toml",
+        "--set",
+        "numerics.dx=0.000500000002",
+    ]);
+    assert!(!text.contains("warning:"), "{text}");
 }
