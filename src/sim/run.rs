@@ -193,6 +193,7 @@ fn summary_at(
         probes: sim.probes.series.clone(),
         warnings: sim.counters.warnings,
         cone_radius_spacings: sim.case.cone_radius_spacings(),
+        beam_void: sim.case.beam().map(|b| b.void.name().to_owned()),
         narrow_cone_warning: sim.case.narrow_cone_warning(),
         kernel_seconds: timer.map(|timer| {
             timer

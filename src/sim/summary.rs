@@ -117,6 +117,10 @@ pub struct Summary {
     /// the beam's spot radius in particle spacings, when there is a beam
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cone_radius_spacings: Option<f64>,
+    /// what the beam does where the cone's metal has boiled off (beam.void), when there is a
+    /// beam
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub beam_void: Option<String>,
     /// when that radius is too few spacings to resolve the penetration depth: why and what to do
     #[serde(skip_serializing_if = "Option::is_none")]
     pub narrow_cone_warning: Option<String>,
@@ -127,7 +131,7 @@ pub struct Summary {
 
 /// The short report printed at the end of a run.
 /// The weld's answers in the report: depth and width, the bead, the gap, evaporation.
-fn weld_lines(w: &crate::weld::WeldAnswers) -> String {
+fn weld_lines(w: &crate::weld::WeldAnswers, void: Option<&str>) -> String {
     let mut r = String::new();
     r += &format!(
         "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
@@ -153,10 +157,11 @@ fn weld_lines(w: &crate::weld::WeldAnswers) -> String {
         );
     }
     r += &format!(
-        "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J\n",
+        "evaporated: {:.3e} kg, a layer of {:.4} mm; transmitted {:.3e} J{}\n",
         w.evaporated_mass_kg,
         w.evaporated_depth_m * 1e3,
-        w.transmitted_j
+        w.transmitted_j,
+        void.map_or(String::new(), |v| format!(" (beam.void = \"{v}\")"))
     );
     r
 }
@@ -196,7 +201,7 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     r += &format!("case: {}\n", s.case);
     r += &format!("adapter: {}\n", s.adapter);
     if let Some(w) = &s.weld {
-        r += &weld_lines(w);
+        r += &weld_lines(w, s.beam_void.as_deref());
     }
     if let Some(w) = &s.narrow_cone_warning {
         r += &format!("warning: {w}\n");

@@ -238,6 +238,8 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let r = summary["cone_radius_spacings"].as_f64().unwrap();
     assert!((r - 1.2).abs() < 1e-9, "{r}");
+    assert_eq!(summary["beam_void"], "share");
+    assert!(stdout.contains("(beam.void = \"share\")"), "{stdout}");
     assert!(summary["narrow_cone_warning"]
         .as_str()
         .unwrap()
