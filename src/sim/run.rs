@@ -193,8 +193,8 @@ fn summary_at(
         probes: sim.probes.series.clone(),
         warnings: sim.counters.warnings,
         cone_radius_spacings: sim.case.cone_radius_spacings(),
-        beam_void: sim.case.beam().map(|b| b.void.name().to_owned()),
         narrow_cone_warning: sim.case.narrow_cone_warning(),
+        beam_void: sim.case.beam().map(|b| b.void.name().to_owned()),
         kernel_seconds: timer.map(|timer| {
             timer
                 .profile()

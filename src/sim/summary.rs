@@ -117,20 +117,20 @@ pub struct Summary {
     /// the beam's spot radius in particle spacings, when there is a beam
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cone_radius_spacings: Option<f64>,
+    /// when that radius is too few spacings to resolve the penetration depth: why and what to do
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub narrow_cone_warning: Option<String>,
     /// what the beam does where the cone's metal has boiled off (beam.void), when there is a
     /// beam
     #[serde(skip_serializing_if = "Option::is_none")]
     pub beam_void: Option<String>,
-    /// when that radius is too few spacings to resolve the penetration depth: why and what to do
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub narrow_cone_warning: Option<String>,
     /// GPU time per kernel (s), where the adapter has timestamp queries
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
 }
 
-/// The short report printed at the end of a run.
-/// The weld's answers in the report: depth and width, the bead, the gap, evaporation.
+/// The weld's answers in the report: depth and width, the bead, the gap, evaporation, and what
+/// the beam does where the cone's metal boiled off (`void`).
 fn weld_lines(w: &crate::weld::WeldAnswers, void: Option<&str>) -> String {
     let mut r = String::new();
     r += &format!(
@@ -195,6 +195,7 @@ fn bead_line(b: &crate::weld::bead::Bead) -> String {
     )
 }
 
+/// The short report printed at the end of a run.
 pub fn report(s: &Summary, out: &std::path::Path) -> String {
     let e = &s.energy;
     let mut r = String::new();
