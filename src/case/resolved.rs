@@ -75,8 +75,9 @@ pub struct Case {
 
 /// Spot radius, in spacings, from which the penetration depth is resolved: on the narrow-cone
 /// plates (tests/cases/narrow_cone.toml, 1.5 kW, L = 3 mm) the depths at dx = 0.5 mm and dx/2
-/// differed by 7.5% at a radius of 1.2 spacings, 6.4% at 1.6, 4.7% at 2.0 and 2.7% at 2.4
-/// (2026-12-24): the depth is decided at the cone's tip, about a third of its radius wide.
+/// differ by 6.0% at a radius of 1.2 spacings, 5.9% at 1.6, 4.5% at 2.0 and 2.7% at 2.4 under
+/// beam.void = "wall" (7.5%, 6.4%, 4.7% and 2.7% under "share"; 2026-12-24): the depth is
+/// decided at the cone's tip, about a third of its radius wide.
 pub const RESOLVED_CONE_SPACINGS: f64 = 2.0;
 
 /// A cone of `spacings` spot radii per spacing is under [`RESOLVED_CONE_SPACINGS`], beyond
@@ -130,8 +131,8 @@ impl Case {
             format!(
                 "the beam's spot radius is {r:.2} spacings (under {RESOLVED_CONE_SPACINGS}): \
                  the pool's tip is narrower than a particle and the penetration depth moves with \
-                 numerics.dx (on 4 mm plates from dx to dx/2: 7.5% at 1.2 spacings, 6.4% at 1.6, \
-                 4.7% at 2.0, 2.7% at 2.4); `ebweld converge` gives its error; \
+                 numerics.dx (on 4 mm plates from dx to dx/2: 6.0% at 1.2 spacings, 5.9% at 1.6, \
+                 4.5% at 2.0, 2.7% at 2.4); `ebweld converge` gives its error; \
                  numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings",
                 spot_radius / RESOLVED_CONE_SPACINGS
             )

@@ -189,7 +189,8 @@ pub struct Beam {
 
 /// Where metal in the cone has evaporated, its share of the power goes to the metal left in the
 /// cone (`share`), passes through the void (`transmit`, booked as transmitted) or goes to the
-/// metal around the cavity it left, within a kernel's reach (`wall`, beam_wall.wgsl).
+/// metal around the cavity it left, within a kernel's reach (`wall`, the default;
+/// beam_wall.wgsl).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum BeamVoid {
@@ -209,8 +210,10 @@ impl BeamVoid {
     }
 }
 
+/// "wall" since 2026-12-24 (docs/model.md, "Beam in a void": on the no-gap CI study every
+/// answer is monotone under it, not under "share", and no power is lost as under "transmit").
 fn default_void() -> BeamVoid {
-    BeamVoid::Share
+    BeamVoid::Wall
 }
 
 fn one() -> f64 {

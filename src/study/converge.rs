@@ -166,7 +166,7 @@ impl Study {
             format!(
                 "the beam's spot radius is {r:.2} spacings at the finest level (under \
                  {RESOLVED_CONE_SPACINGS}): the pool's tip is narrower than a particle and the \
-                 depth converges slowly (order 0.53 on the narrow-cone plates); a finest level \
+                 depth converges slowly (order 0.71 on the narrow-cone plates); a finest level \
                  of dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings",
                 finest.dx_m * r / RESOLVED_CONE_SPACINGS
             )

@@ -203,10 +203,10 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         "{beam}"
     );
     // and what the beam does where the cone's metal has boiled off (beam.void)
-    assert!(beam.ends_with("boiled off: \"share\""), "{beam}");
-    let wall = check_ok(&["tests/cases/narrow_cone.toml", "--set", "beam.void=wall"]);
-    let beam = line_with(&wall, "beam:");
     assert!(beam.ends_with("boiled off: \"wall\""), "{beam}");
+    let share = check_ok(&["tests/cases/narrow_cone.toml", "--set", "beam.void=share"]);
+    let beam = line_with(&share, "beam:");
+    assert!(beam.ends_with("boiled off: \"share\""), "{beam}");
     let warning = line_with(&narrow, "warning:");
     assert!(
         warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),
@@ -238,8 +238,8 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     let r = summary["cone_radius_spacings"].as_f64().unwrap();
     assert!((r - 1.2).abs() < 1e-9, "{r}");
-    assert_eq!(summary["beam_void"], "share");
-    assert!(stdout.contains("(beam.void = \"share\")"), "{stdout}");
+    assert_eq!(summary["beam_void"], "wall");
+    assert!(stdout.contains("(beam.void = \"wall\")"), "{stdout}");
     assert!(summary["narrow_cone_warning"]
         .as_str()
         .unwrap()

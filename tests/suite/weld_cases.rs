@@ -374,8 +374,9 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// a joint that lies between particle rows (tests/cases/narrow_cone.toml). Sampled at particle
 /// centres the cone held no centre below z = -L (1 - dx / 2R) and the depth moved 23% from dx to
 /// dx/2. Integrated over the cells (the deposit itself is exact to 2e-6: heat_beam) the depths
-/// are 2.168 and 2.343 mm, 7.5% apart, against the 5% this test asks. With the axis on a row
-/// the same plates give 2.307 and 2.400 mm (3.9%). What is left is resolution, not the
+/// are 2.078 and 2.211 mm under the default beam.void = "wall", 6.0% apart, against the 5% this
+/// test asks (2.168 and 2.343 mm, 7.5%, under "share"). With the axis on a row the same plates
+/// gave 2.307 and 2.400 mm under "share" (3.9%). What is left is resolution, not the
 /// deposit: at 900 W with boiling moved out of reach the depths are 1.727 and 1.919 mm (10%),
 /// unchanged by h/dx (1.0, 1.3, 1.6: 1.726, 1.727, 1.717 mm), by a 5x tighter time_error
 /// (1.729 mm) and by one plate instead of two (1.727 mm); the coarse particles' peak
@@ -387,12 +388,11 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// find the fine depth. (A first moment cannot help: between two rows the deposit is
 /// symmetric.) A quadratic read of the field across the rows brings 9% to 6.5% only; a
 /// second-order deconvolution of the cell means (phi - 1/24 of the lattice Laplacian) moves
-/// the coarse depth by 0.015 mm. At dx/4 the depth is 2.465 mm: the changes shrink at order
-/// 0.53, so neither level is near the converged depth (order 1.55 with beam.void = "transmit":
-/// 2.072, 2.207, 2.253 mm; 0.71 with "wall": 2.078, 2.211, 2.292 mm, 6.0% from dx to dx/2).
-/// Run it with --ignored.
+/// the coarse depth by 0.015 mm. At dx/4 the depth is 2.292 mm: the changes shrink at order
+/// 0.71, so neither level is near the converged depth (order 0.53 under "share": 2.167, 2.343,
+/// 2.465 mm; 1.55 under "transmit": 2.072, 2.207, 2.253 mm). Run it with --ignored.
 #[test]
-#[ignore = "known failure: 7.5% apart against the 5% asked (issue 9)"]
+#[ignore = "known failure: 6.0% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
     let gpu = common::gpu();
     let text = std::fs::read_to_string(root().join("tests/cases/narrow_cone.toml")).unwrap();
