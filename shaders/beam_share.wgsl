@@ -28,22 +28,12 @@ fn per_particle(i: u32) -> vec4<f32> {
     if (SUM) {
         return vec4<f32>(beam_share[i], 0.0, 0.0, 0.0);
     }
-    let t0 = step_start(sim.time, sim.dt_heat);
-    let xc = beam_axis_at(t0, sim.dt_heat);
-    var c = vec4<f32>(0.0);
     let inf = info[i];
-    var share = 0.0;
-    if (!has(inf, FIXED)) {
-        let p = pos[i];
-        let cell = bodies[body_of(inf)].spacing;
-        share = p.w * cone_share(p.xyz, cell, xc) / (cell.x * cell.y * cell.z);
-        if (has(inf, REMOVED)) {
-            c.y = share;
-            share = 0.0;
-        } else {
-            c.x = share;
-        }
+    let share = cone_cell_mass(pos[i], inf, sim.time, sim.dt_heat);
+    if (has(inf, REMOVED)) {
+        beam_share[i] = 0.0;
+        return vec4<f32>(0.0, share, 0.0, 0.0);
     }
     beam_share[i] = share;
-    return c;
+    return vec4<f32>(share, 0.0, 0.0, 0.0);
 }

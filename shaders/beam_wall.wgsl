@@ -34,36 +34,41 @@ fn absorbs(inf: u32) -> bool {
     return !has(inf, REMOVED) && !has(inf, FIXED);
 }
 
+// PASS 1: the weight of evaporated particle i (0 for any other).
+fn wall_weight_of(i: u32, inf: u32) -> f32 {
+    if (!has(inf, REMOVED)) {
+        return 0.0;
+    }
+    let p = pos[i];
+    let share = cone_cell_mass(p, inf, sim.time, sim.dt_heat);
+    if (share <= 0.0) {
+        return 0.0;
+    }
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
+    var around = 0.0;
+    for (var k = span.x; k < span.y; k = k + 1u) {
+        let n = list_neighbour(k, p.xyz);
+        if (absorbs(n.info)) {
+            around = around + n.p.w * kernel_w(n.len);
+        }
+    }
+    if (around > 0.0) {
+        return share / around;
+    }
+    return 0.0;
+}
+
 fn per_particle(i: u32) {
     let inf = info[i];
-    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
-    let p = pos[i];
     if (PASS == 1u) {
-        var weight = 0.0;
-        if (has(inf, REMOVED) && !has(inf, FIXED)) {
-            let t0 = step_start(sim.time, sim.dt_heat);
-            let xc = beam_axis_at(t0, sim.dt_heat);
-            let cell = bodies[body_of(inf)].spacing;
-            let share = p.w * cone_share(p.xyz, cell, xc) / (cell.x * cell.y * cell.z);
-            if (share > 0.0) {
-                var around = 0.0;
-                for (var k = span.x; k < span.y; k = k + 1u) {
-                    let n = list_neighbour(k, p.xyz);
-                    if (absorbs(n.info)) {
-                        around = around + n.p.w * kernel_w(n.len);
-                    }
-                }
-                if (around > 0.0) {
-                    weight = share / around;
-                }
-            }
-        }
-        wall_weight[i] = weight;
+        wall_weight[i] = wall_weight_of(i, inf);
         return;
     }
     if (!absorbs(inf)) {
         return;
     }
+    let p = pos[i];
+    let span = chunk_entries(nbr_offset[i], nbr_offset[i + 1u]);
     var gathered = 0.0;
     for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];

@@ -1,6 +1,7 @@
 // The heat solver's parameters and body boxes. Importing this file binds the heat
 // parameters at group 0 binding 22 and the body boxes at 23.
 #import cone
+#import flags
 
 // structs HeatParams, BodyBox (src/heat/gpu_types.rs) and SimState (src/state/clock.rs):
 // declared in Rust, emitted by the composer.
@@ -26,6 +27,18 @@ fn cone_share(p: vec3<f32>, cell: vec3<f32>, xc: f32) -> f32 {
     let axis = vec3<f32>(xc, heat.beam_start.y, heat.beam_start.z);
     let c = p - axis;
     return cone_box_volume(heat.beam_radius, heat.beam_depth, c - 0.5 * cell, c + 0.5 * cell);
+}
+
+// The mass of a particle's lattice cell inside the cone of the heat step of length dt that the
+// clock's `time` belongs to (kg): m |cell and cone| / |cell|, its share of the beam whether it is
+// present or has evaporated; 0 in a body held at a fixed temperature.
+fn cone_cell_mass(p: vec4<f32>, inf: u32, time: f32, dt: f32) -> f32 {
+    if (has(inf, FIXED)) {
+        return 0.0;
+    }
+    let xc = beam_axis_at(step_start(time, dt), dt);
+    let cell = bodies[body_of(inf)].spacing;
+    return p.w * cone_share(p.xyz, cell, xc) / (cell.x * cell.y * cell.z);
 }
 
 // Start of the time interval a heat step covers: the step advances the clock itself (heat
