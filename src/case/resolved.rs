@@ -125,8 +125,7 @@ impl Case {
     /// A warning when the cone is too narrow for its spacing to resolve the penetration depth
     /// (under [`RESOLVED_CONE_SPACINGS`]), with what to do; None otherwise.
     pub fn narrow_cone_warning(&self) -> Option<String> {
-        let spot_radius = self.beam()?.spot_radius;
-        let r = spot_radius / self.dx();
+        let r = self.cone_radius_spacings()?;
         cone_under_resolved(r).then(|| {
             format!(
                 "the beam's spot radius is {r:.2} spacings (under {RESOLVED_CONE_SPACINGS}): \
@@ -134,7 +133,7 @@ impl Case {
                  numerics.dx (on 4 mm plates from dx to dx/2: 6.0% at 1.2 spacings, 5.9% at 1.6, \
                  4.5% at 2.0, 2.7% at 2.4); `ebweld converge` gives its error; \
                  numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings",
-                spot_radius / RESOLVED_CONE_SPACINGS
+                self.dx() * r / RESOLVED_CONE_SPACINGS
             )
         })
     }

@@ -4,8 +4,8 @@
 //! WGSL file, a variant here with its name, its entry in a list and its arm in `record`.
 //!
 //! ```text
-//! step:    OPENING (AFTER_FLOW: the step covers the flow time since the last; WALL: with
-//!          beam.void = "wall")
+//! step:    AFTER_FLOW where flow owns the clock (the step covers the flow time since the
+//!          last), OPENING (OPENING_WALL with beam.void = "wall")
 //!          passes: FIRST_PASS or LATER_PASS, solve (first pass: SOLVE_START_GUESS for CG,
 //!                  SOLVE_START for Jacobi; later: SOLVE_START_LATER; then CG_ITERATION or
 //!                  JACOBI_ITERATION in batches until converged), PASS_END
@@ -126,24 +126,14 @@ impl crate::gpu::stages::Stage for Stage {
     }
 }
 
+/// After flow steps, before the opening: the step's length, the flow time since the last heat
+/// step.
+pub const AFTER_FLOW: &[Stage] = &[Stage::Ledger(Ledger::FlowTime)];
 /// Before the passes: the beam's power shared over the cone and booked.
 pub const OPENING: &[Stage] = &[Stage::BeamShare, Stage::Ledger(Ledger::BeamIn)];
-/// The same after flow steps: first the step's length, the flow time since the last heat step.
-pub const OPENING_AFTER_FLOW: &[Stage] = &[
-    Stage::Ledger(Ledger::FlowTime),
-    Stage::BeamShare,
-    Stage::Ledger(Ledger::BeamIn),
-];
-/// With beam.void = "wall": the shares of evaporated particles moved to the cavity's wall.
+/// The same with beam.void = "wall": the shares of evaporated particles moved to the cavity's
+/// wall before they are booked.
 pub const OPENING_WALL: &[Stage] = &[
-    Stage::BeamShare,
-    Stage::BeamWallWeight,
-    Stage::BeamWall,
-    Stage::BeamShareSum,
-    Stage::Ledger(Ledger::BeamIn),
-];
-pub const OPENING_WALL_AFTER_FLOW: &[Stage] = &[
-    Stage::Ledger(Ledger::FlowTime),
     Stage::BeamShare,
     Stage::BeamWallWeight,
     Stage::BeamWall,

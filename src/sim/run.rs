@@ -194,7 +194,7 @@ fn summary_at(
         warnings: sim.counters.warnings,
         cone_radius_spacings: sim.case.cone_radius_spacings(),
         narrow_cone_warning: sim.case.narrow_cone_warning(),
-        beam_void: sim.case.beam().map(|b| b.void.name().to_owned()),
+        beam_void: sim.case.beam().map(|b| b.void),
         kernel_seconds: timer.map(|timer| {
             timer
                 .profile()

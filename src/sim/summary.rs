@@ -123,7 +123,7 @@ pub struct Summary {
     /// what the beam does where the cone's metal has boiled off (beam.void), when there is a
     /// beam
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub beam_void: Option<String>,
+    pub beam_void: Option<crate::case::spec::BeamVoid>,
     /// GPU time per kernel (s), where the adapter has timestamp queries
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
@@ -131,7 +131,7 @@ pub struct Summary {
 
 /// The weld's answers in the report: depth and width, the bead, the gap, evaporation, and what
 /// the beam does where the cone's metal boiled off (`void`).
-fn weld_lines(w: &crate::weld::WeldAnswers, void: Option<&str>) -> String {
+fn weld_lines(w: &crate::weld::WeldAnswers, void: Option<crate::case::spec::BeamVoid>) -> String {
     let mut r = String::new();
     r += &format!(
         "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
@@ -161,7 +161,10 @@ fn weld_lines(w: &crate::weld::WeldAnswers, void: Option<&str>) -> String {
         w.evaporated_mass_kg,
         w.evaporated_depth_m * 1e3,
         w.transmitted_j,
-        void.map_or(String::new(), |v| format!(" (beam.void = \"{v}\")"))
+        void.map_or(String::new(), |v| format!(
+            " (beam.void = \"{}\")",
+            v.name()
+        ))
     );
     r
 }
@@ -202,7 +205,7 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     r += &format!("case: {}\n", s.case);
     r += &format!("adapter: {}\n", s.adapter);
     if let Some(w) = &s.weld {
-        r += &weld_lines(w, s.beam_void.as_deref());
+        r += &weld_lines(w, s.beam_void);
     }
     if let Some(w) = &s.narrow_cone_warning {
         r += &format!("warning: {w}\n");

@@ -24,7 +24,8 @@ impl HeatSolver {
         buffer::write(gpu, &self.heat_params, &[never]);
         // The step's own opening lists, up to the solve's start.
         let mut rec = Recorder::new(gpu, None);
-        for list in [self.opening(), stages::FIRST_PASS, stages::SOLVE_START] {
+        self.run_opening(&mut rec);
+        for list in [stages::FIRST_PASS, stages::SOLVE_START] {
             self.run(&mut rec, list);
         }
         rec.copy(&self.solver, self.solver_staging.buffer(), 32);

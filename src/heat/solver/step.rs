@@ -104,7 +104,7 @@ impl HeatSolver {
         self.refresh(gpu, st, nb);
         let mut stats = StepStats::default();
         let mut rec = Recorder::new(gpu, timer);
-        self.run(&mut rec, self.opening());
+        self.run_opening(&mut rec);
         for pass in 0..self.max_passes {
             let system = if pass == 0 {
                 stages::FIRST_PASS
@@ -149,15 +149,18 @@ impl HeatSolver {
         stats
     }
 
-    /// The step's opening: the beam's shares (moved to the cavity's wall with beam.void =
-    /// "wall") and the ledger, after the flow steps' time when flow owns the clock.
-    pub(super) fn opening(&self) -> &'static [Stage] {
-        match (self.void_wall, self.owns_clock) {
-            (false, true) => stages::OPENING,
-            (false, false) => stages::OPENING_AFTER_FLOW,
-            (true, true) => stages::OPENING_WALL,
-            (true, false) => stages::OPENING_WALL_AFTER_FLOW,
+    /// The step's opening: the flow steps' time when flow owns the clock, then the beam's
+    /// shares (moved to the cavity's wall with beam.void = "wall") and the ledger.
+    pub(super) fn run_opening(&self, rec: &mut Recorder) {
+        if !self.owns_clock {
+            self.run(rec, stages::AFTER_FLOW);
         }
+        let opening = if self.void_wall {
+            stages::OPENING_WALL
+        } else {
+            stages::OPENING
+        };
+        self.run(rec, opening);
     }
 
     /// One iteration of the configured linear solver.
