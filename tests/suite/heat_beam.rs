@@ -329,6 +329,19 @@ time_error = 0.2
     }
 }
 
+/// The volume that the lattice cell of edge dx centred at p shares with the cone of the given
+/// radius and depth whose axis passes through (axis[0], axis[1]) and hangs from z = 0 (m^3): the
+/// f64 integral the GPU's shares are checked against.
+fn cell_in_cone(p: [f64; 3], axis: [f64; 2], radius: f64, depth: f64, dx: f64) -> f64 {
+    let c = [p[0] - axis[0], p[1] - axis[1], p[2]];
+    cone::cone_box_volume(
+        radius,
+        depth,
+        c.map(|v| v - 0.5 * dx),
+        c.map(|v| v + 0.5 * dx),
+    )
+}
+
 /// A block with a cone as narrow as 1.2 spacings, its axis between particle rows in y and off
 /// them in x: the power each particle receives against the exact share of its lattice cell of
 /// the continuum cone.
@@ -376,10 +389,7 @@ heat_dt = 1e-4
         // The exact share of each cell (edges dx, the block fills the lattice exactly).
         let (mut l1, mut worst, mut inside) = (0.0f64, 0.0f64, 0);
         for (p, &s) in snap.pos.iter().zip(&share) {
-            let c = [p[0] - start_x, p[1] - y_axis, p[2]];
-            let lo = c.map(|v| v - 0.5 * dx);
-            let hi = c.map(|v| v + 0.5 * dx);
-            let exact = cone::cone_box_volume(radius, depth, lo, hi)
+            let exact = cell_in_cone(*p, [start_x, y_axis], radius, depth, dx)
                 / (radius * radius * std::f64::consts::PI * depth / 3.0);
             // The power fraction the GPU gives particle i.
             let got = s / total;
@@ -432,14 +442,7 @@ fn with_void_wall_the_cavity_wall_takes_the_share_of_what_boiled_off() {
     let cone_volume = std::f64::consts::PI * b.spot_radius * b.spot_radius * b.depth / 3.0;
     let own: Vec<f64> = (0..n)
         .map(|i| {
-            let p = s.pos[i];
-            let c = [p[0] - b.start[0], p[1] - b.start[1], p[2]];
-            let v = cone::cone_box_volume(
-                b.spot_radius,
-                b.depth,
-                c.map(|v| v - 0.5 * dx),
-                c.map(|v| v + 0.5 * dx),
-            );
+            let v = cell_in_cone(s.pos[i], b.start, b.spot_radius, b.depth, dx);
             s.mass[i] * v / (dx * dx * dx)
         })
         .collect();
