@@ -45,6 +45,32 @@ pub struct WeldAnalysis {
     /// peak temperature (K) from which the macrosection shows the heat-affected zone
     #[serde(default = "default_haz_temperature")]
     pub haz_temperature: f64,
+    /// how the fusion field is read between particles for the answers
+    #[serde(default)]
+    pub reading: Reading,
+}
+
+/// How the weld answers read the fusion field between particles (weld/fusion.rs): the
+/// kernel-weighted mean of the neighbours (`shepard`, the default), or, more than a spacing
+/// inside the material, the weighted least-squares quadratic through them, each particle's
+/// value taken as its cell's mean (`quadratic`: exact for a quadratic field, where the mean
+/// smooths a peak by its kernel's width).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Reading {
+    #[default]
+    Shepard,
+    Quadratic,
+}
+
+impl Reading {
+    /// The key's value as a case writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Reading::Shepard => "shepard",
+            Reading::Quadratic => "quadratic",
+        }
+    }
 }
 
 fn default_haz_temperature() -> f64 {
@@ -57,6 +83,7 @@ impl Default for WeldAnalysis {
             thickness: None,
             section_x: None,
             haz_temperature: default_haz_temperature(),
+            reading: Reading::default(),
         }
     }
 }

@@ -195,6 +195,7 @@ fn summary_at(
         cone_radius_spacings: sim.case.cone_radius_spacings(),
         narrow_cone_warning: sim.case.narrow_cone_warning(),
         beam_void: sim.case.beam().map(|b| b.void),
+        weld_reading: sim.case.beam().map(|_| sim.case.spec.weld.reading),
         kernel_seconds: timer.map(|timer| {
             timer
                 .profile()

@@ -124,6 +124,10 @@ pub struct Summary {
     /// beam
     #[serde(skip_serializing_if = "Option::is_none")]
     pub beam_void: Option<crate::case::spec::BeamVoid>,
+    /// how the answers read the fusion field between particles (weld.reading), when there is
+    /// a beam
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub weld_reading: Option<crate::case::spec::Reading>,
     /// GPU time per kernel (s), where the adapter has timestamp queries
     #[serde(skip_serializing_if = "Option::is_none")]
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
@@ -131,16 +135,21 @@ pub struct Summary {
 
 /// The weld's answers in the report: depth and width, the bead, the gap, evaporation, and what
 /// the beam does where the cone's metal boiled off (`void`).
-fn weld_lines(w: &crate::weld::WeldAnswers, void: Option<crate::case::spec::BeamVoid>) -> String {
+fn weld_lines(w: &crate::weld::WeldAnswers, s: &Summary) -> String {
+    let void = s.beam_void;
     let mut r = String::new();
     r += &format!(
-        "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm\n",
+        "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm{}\n",
         w.penetration_depth_m * 1e3,
         w.thickness_m * 1e3,
         if w.achieved { "achieved: >= 3/4 of the thickness" } else { "not achieved: < 3/4 of the thickness" },
         w.width_m * 1e3,
         w.fusion_area_m2 * 1e6,
-        w.section_x_m * 1e3
+        w.section_x_m * 1e3,
+        match s.weld_reading {
+            Some(crate::case::spec::Reading::Quadratic) => " (weld.reading = \"quadratic\")",
+            _ => "",
+        }
     );
     if let Some(b) = &w.bead {
         r += &bead_line(b);
@@ -205,7 +214,7 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     r += &format!("case: {}\n", s.case);
     r += &format!("adapter: {}\n", s.adapter);
     if let Some(w) = &s.weld {
-        r += &weld_lines(w, s.beam_void);
+        r += &weld_lines(w, s);
     }
     if let Some(w) = &s.narrow_cone_warning {
         r += &format!("warning: {w}\n");

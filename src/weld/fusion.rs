@@ -1,9 +1,11 @@
 //! The fusion zone as a field: phi = peak enthalpy - the fused threshold (half the latent heat
-//! of melting past its start), SPH-interpolated (Shepard) from the particles to any point, and
-//! its zero contour found with linear interpolation between samples a quarter spacing apart.
+//! of melting past its start), read from the particles at any point (weld.reading: the kernel
+//! mean, Shepard's, or a least-squares quadratic through the cell means), and its zero contour
+//! found with linear interpolation between samples a quarter spacing apart.
 //! So the depth, width and fused area move smoothly with the resolution instead of by whole
 //! particles, and converge as dx -> 0.
 
+use crate::case::spec::Reading;
 use crate::case::Case;
 use crate::sph::kernel;
 use crate::state::Snapshot;
@@ -13,6 +15,11 @@ use std::collections::HashMap;
 pub const SAMPLES_PER_DX: f64 = 4.0;
 /// A point is inside the material where the particles' kernel sum sum_j V_j W reaches this.
 const INSIDE: f64 = 0.5;
+/// The quadratic reading fits where the kernel sum reaches this, more than about a spacing
+/// inside the material: nearer a surface the fit extrapolates from one side and overshot (on
+/// the default weld, a fused point at the backing strip's bottom face read the depth as 3.500 mm
+/// against 3.010 mm), so there the reading stays the kernel mean.
+const SURROUNDED: f64 = 0.9;
 
 pub struct FusionField<'a> {
     s: &'a Snapshot,
@@ -22,6 +29,9 @@ pub struct FusionField<'a> {
     cells: HashMap<[i64; 3], Vec<usize>>,
     h: f64,
     pub dx: f64,
+    /// the axes the particles span: all three, or x and z in a planar case
+    axes: &'static [usize],
+    pub(crate) reading: Reading,
 }
 
 impl<'a> FusionField<'a> {
@@ -47,6 +57,12 @@ impl<'a> FusionField<'a> {
                     .push(i);
             }
         }
+        let axes: &'static [usize] = if case.layer().is_some() {
+            &[0, 2]
+        } else {
+            &[0, 1, 2]
+        };
+        let reading = case.spec.weld.reading;
         FusionField {
             s,
             phi,
@@ -54,6 +70,8 @@ impl<'a> FusionField<'a> {
             cells,
             h,
             dx: case.dx(),
+            axes,
+            reading,
         }
     }
 
@@ -64,6 +82,9 @@ impl<'a> FusionField<'a> {
     /// phi at p (J/kg), or None outside the material.
     pub fn sample(&self, p: [f64; 3]) -> Option<f64> {
         let c = Self::key(p, 2.0 * self.h);
+        // The neighbours and their weights, kept only for a fit.
+        let keep = self.reading == Reading::Quadratic;
+        let mut near: Vec<(usize, f64)> = Vec::new();
         let (mut den, mut num) = (0.0, 0.0);
         for a in -1..=1 {
             for b in -1..=1 {
@@ -77,19 +98,124 @@ impl<'a> FusionField<'a> {
                             ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2))
                                 .sqrt();
                         let w = self.volume[j] * kernel::w(r, self.h);
+                        if keep && w > 0.0 {
+                            near.push((j, w));
+                        }
                         den += w;
                         num += w * self.phi[j];
                     }
                 }
             }
         }
-        (den >= INSIDE).then(|| num / den)
+        if den < INSIDE {
+            return None;
+        }
+        let shepard = num / den;
+        if self.reading == Reading::Shepard || den < SURROUNDED {
+            return Some(shepard);
+        }
+        Some(
+            self.fit(p, &near, true)
+                .or_else(|| self.fit(p, &near, false))
+                .unwrap_or(shepard),
+        )
+    }
+
+    /// The weighted least-squares polynomial (quadratic, else linear) through the neighbours'
+    /// values read at p; None where the neighbours do not determine it.
+    fn fit(&self, p: [f64; 3], near: &[(usize, f64)], quadratic: bool) -> Option<f64> {
+        let mut basis = [0.0; MAX_TERMS];
+        let n = self.terms(quadratic);
+        if near.len() < 2 * n {
+            return None;
+        }
+        let mut m = [[0.0; MAX_TERMS]; MAX_TERMS];
+        let mut rhs = [0.0; MAX_TERMS];
+        for &(j, w) in near {
+            let q = self.s.pos[j];
+            let u = [0, 1, 2].map(|a| (q[a] - p[a]) / self.dx);
+            self.basis(u, quadratic, &mut basis);
+            for r in 0..n {
+                let wb = w * basis[r];
+                rhs[r] += wb * self.phi[j];
+                for (col, b) in basis.iter().enumerate().take(r + 1) {
+                    m[r][col] += wb * b;
+                }
+            }
+        }
+        solve_first(&mut m, &mut rhs, n)
+    }
+
+    fn terms(&self, quadratic: bool) -> usize {
+        let k = self.axes.len();
+        if quadratic {
+            1 + k + k * (k + 1) / 2
+        } else {
+            1 + k
+        }
+    }
+
+    /// The polynomial's terms at u (in spacings from the point): 1, u_a, and for a quadratic
+    /// u_a^2 + 1/12 (the mean of u_a^2 over a unit cell centred at u) and u_a u_b.
+    fn basis(&self, u: [f64; 3], quadratic: bool, out: &mut [f64; MAX_TERMS]) {
+        out[0] = 1.0;
+        let mut k = 1;
+        for &a in self.axes {
+            out[k] = u[a];
+            k += 1;
+        }
+        if quadratic {
+            for (i, &a) in self.axes.iter().enumerate() {
+                out[k] = u[a] * u[a] + 1.0 / 12.0;
+                k += 1;
+                for &b in &self.axes[i + 1..] {
+                    out[k] = u[a] * u[b];
+                    k += 1;
+                }
+            }
+        }
     }
 
     /// The sample spacing (m).
     pub fn step(&self) -> f64 {
         self.dx / SAMPLES_PER_DX
     }
+}
+
+const MAX_TERMS: usize = 10;
+
+/// The first unknown of the symmetric positive definite system m x = rhs (the lower triangle of
+/// m filled), by Cholesky; None where a pivot falls below 1e-9 of its diagonal (the points do
+/// not determine the polynomial).
+fn solve_first(
+    m: &mut [[f64; MAX_TERMS]; MAX_TERMS],
+    rhs: &mut [f64; MAX_TERMS],
+    n: usize,
+) -> Option<f64> {
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    for k in 0..n {
+        let diag = m[k][k];
+        let d = diag - dot(&m[k][..k], &m[k][..k]);
+        if d.is_nan() || d <= 1e-9 * diag {
+            return None;
+        }
+        let d = d.sqrt();
+        m[k][k] = d;
+        for r in k + 1..n {
+            let v = m[r][k] - dot(&m[r][..k], &m[k][..k]);
+            m[r][k] = v / d;
+        }
+    }
+    // L y = rhs, then L^T x = y.
+    for r in 0..n {
+        let v = rhs[r] - dot(&m[r][..r], &rhs[..r]);
+        rhs[r] = v / m[r][r];
+    }
+    for r in (0..n).rev() {
+        let v = rhs[r] - (r + 1..n).map(|c| m[c][r] * rhs[c]).sum::<f64>();
+        rhs[r] = v / m[r][r];
+    }
+    Some(rhs[0])
 }
 
 /// Where a linear function with values a > 0 >= b at 0 and 1 crosses zero.
@@ -257,5 +383,85 @@ mod tests {
         // phi = 1 at one vertex, -1 at the others: the zero line halves both edges.
         assert!((super::positive_fraction(1.0, -1.0, -1.0) - 0.25).abs() < 1e-15);
         assert!((super::positive_fraction(-1.0, 1.0, 1.0) - 0.75).abs() < 1e-15);
+    }
+}
+
+#[cfg(test)]
+mod reading_tests {
+    use super::{FusionField, Reading};
+    use crate::state::Snapshot;
+
+    /// A 4 mm iron cube of 0.5 mm particles whose values are the cell means of a quadratic: the
+    /// quadratic reading gives the quadratic itself wherever the kernel sees material all
+    /// round, where the kernel mean is off by its smoothing; at the surface both are the
+    /// kernel mean.
+    #[test]
+    fn the_quadratic_reading_recovers_a_quadratic_from_its_cell_means() {
+        let text = r#"
+            [domain]
+            min = [0.0, 0.0, -0.004]
+            max = [0.004, 0.004, 0.0]
+            [[body]]
+            min = [0.0, 0.0, -0.004]
+            max = [0.004, 0.004, 0.0]
+            material = "iron"
+            initial_temperature = 300.0
+            [numerics]
+            dx = 0.0005
+            end_time = 0.1
+        "#;
+        let case = crate::case::from_str(text, "cube.toml").unwrap();
+        let dx = case.dx();
+        let m = &case.materials[0];
+        let threshold = m.h_melt_start() + 0.5 * m.latent_heat_fusion;
+        // phi (J/kg), x y z in mm: a bowl with a tilt and a twist.
+        let f = |p: [f64; 3]| {
+            let [x, y, z] = p.map(|v| v * 1e3);
+            1e5 * (1.0 - (x - 2.0).powi(2) - 0.5 * (y - 1.5).powi(2) + 0.8 * z * z + 0.3 * x * y
+                - 0.2 * y * z
+                + 0.1 * x)
+        };
+        // The mean of u^2 over a cell of side dx centred at c is c^2 + dx^2/12.
+        let mean = |c: [f64; 3]| {
+            let k = dx * dx / 12.0 * 1e6;
+            f(c) + 1e5 * (-k - 0.5 * k + 0.8 * k)
+        };
+        let per_side = 8;
+        let mut s = Snapshot::default();
+        for i in 0..per_side {
+            for j in 0..per_side {
+                for k in 0..per_side {
+                    let c = [
+                        (i as f64 + 0.5) * dx,
+                        (j as f64 + 0.5) * dx,
+                        -0.004 + (k as f64 + 0.5) * dx,
+                    ];
+                    s.pos.push(c);
+                    s.mass.push(m.solid_density * dx * dx * dx);
+                    s.density.push(m.solid_density);
+                    s.peak_enthalpy.push(threshold + mean(c));
+                    s.info.push(0);
+                }
+            }
+        }
+        let mut field = FusionField::new(&s, &case);
+        let mut read = |p: [f64; 3], how: Reading| {
+            field.reading = how;
+            field.sample(p).unwrap()
+        };
+        // More than the kernel's reach (1.3 mm) from every face.
+        for p in [[0.0021, 0.0017, -0.0023], [0.0014, 0.0026, -0.0019]] {
+            let q = read(p, Reading::Quadratic);
+            let mean = read(p, Reading::Shepard);
+            let (eq, em) = ((q - f(p)).abs() / 1e5, (mean - f(p)).abs() / 1e5);
+            println!(
+                "{p:?}: quadratic reading off by {eq:.2e}, kernel mean by {em:.2e} (x 1e5 J/kg)"
+            );
+            assert!(eq < 1e-9, "{p:?}: {eq:e}");
+            assert!(em > 1e-3, "{p:?}: the kernel mean is as good ({em:e})");
+        }
+        // On the top face: the kernel mean either way.
+        let p = [0.0013, 0.0026, -0.0001];
+        assert_eq!(read(p, Reading::Quadratic), read(p, Reading::Shepard));
     }
 }

@@ -446,10 +446,14 @@ fn narrow_cone_coarse_particles_hold_the_fine_runs_cell_means() {
         let s = sim.snapshot(&gpu);
         let beam = beam_track(&c, end).unwrap();
         let depth = ebweld::weld::measure(&c, &s, &beam, 0.0, 0.0).penetration_depth_m;
-        (c, s, depth)
+        // The same particles read by a quadratic through the cell means (weld.reading).
+        let mut q = c.clone();
+        q.spec.weld.reading = case::spec::Reading::Quadratic;
+        let quadratic = ebweld::weld::measure(&q, &s, &beam, 0.0, 0.0).penetration_depth_m;
+        (c, s, depth, quadratic)
     };
-    let (coarse_case, coarse, coarse_depth) = run(0.0005);
-    let (_, fine, fine_depth) = run(0.00025);
+    let (coarse_case, coarse, coarse_depth, coarse_q) = run(0.0005);
+    let (_, fine, fine_depth, fine_q) = run(0.00025);
     // Each coarse cell: the mean of the fine particles' peak enthalpies inside it.
     let dx = coarse_case.dx();
     let o = coarse_case.domain_min;
@@ -483,6 +487,12 @@ fn narrow_cone_coarse_particles_hold_the_fine_runs_cell_means() {
         (coarse_depth / fine_depth - 1.0).abs() * 100.0,
         means_depth * 1e3,
         rel * 100.0
+    );
+    println!(
+        "read with weld.reading = \"quadratic\": {:.3} mm at dx, {:.3} mm at dx/2 ({:.1}% apart)",
+        coarse_q * 1e3,
+        fine_q * 1e3,
+        (coarse_q / fine_q - 1.0).abs() * 100.0
     );
     assert!(
         rel <= 0.02,
