@@ -16,9 +16,9 @@ pub const SAMPLES_PER_DX: f64 = 4.0;
 /// A point is inside the material where the particles' kernel sum sum_j V_j W reaches this.
 const INSIDE: f64 = 0.5;
 /// The quadratic reading fits where the kernel sum reaches this, more than about a spacing
-/// inside the material: nearer a surface the fit extrapolates from one side and overshot (on
-/// the default weld, a fused point at the backing strip's bottom face read the depth as 3.500 mm
-/// against 3.010 mm), so there the reading stays the kernel mean.
+/// inside the material: nearer a surface the fit extrapolates from one side and overshot (fitted
+/// everywhere, it found a fused point at the default weld's backing-strip bottom face, a depth of
+/// 3.500 mm where the kernel mean reads 3.01 mm), so there the reading stays the kernel mean.
 const SURROUNDED: f64 = 0.9;
 
 pub struct FusionField<'a> {
