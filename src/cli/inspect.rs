@@ -126,6 +126,10 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             b.depth * 1e3,
             b.void.name()
         );
+        println!(
+            "  weld answers: the fusion field read by \"{}\" (weld.reading)",
+            c.spec.weld.reading.name()
+        );
         if let Some(w) = c.narrow_cone_warning() {
             println!("  warning: {w}");
         }

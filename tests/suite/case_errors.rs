@@ -207,6 +207,16 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
     let share = check_ok(&["tests/cases/narrow_cone.toml", "--set", "beam.void=share"]);
     let beam = line_with(&share, "beam:");
     assert!(beam.ends_with("boiled off: \"share\""), "{beam}");
+    // and how the answers read the fusion field (weld.reading)
+    let read = line_with(&narrow, "weld answers:");
+    assert!(read.contains("read by \"shepard\""), "{read}");
+    let quadratic = check_ok(&[
+        "tests/cases/narrow_cone.toml",
+        "--set",
+        "weld.reading=quadratic",
+    ]);
+    let read = line_with(&quadratic, "weld answers:");
+    assert!(read.contains("read by \"quadratic\""), "{read}");
     let warning = line_with(&narrow, "warning:");
     assert!(
         warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),
