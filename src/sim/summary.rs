@@ -133,10 +133,14 @@ pub struct Summary {
     pub kernel_seconds: Option<std::collections::BTreeMap<String, f64>>,
 }
 
-/// The weld's answers in the report: depth and width, the bead, the gap, evaporation, and what
-/// the beam does where the cone's metal boiled off (`void`).
-fn weld_lines(w: &crate::weld::WeldAnswers, s: &Summary) -> String {
-    let void = s.beam_void;
+/// The weld's answers in the report: depth and width, the bead, the gap, evaporation, what
+/// the beam does where the cone's metal boiled off (`void`) and, when it is not the default,
+/// how the answers read the fusion field (`reading`).
+fn weld_lines(
+    w: &crate::weld::WeldAnswers,
+    void: Option<crate::case::spec::BeamVoid>,
+    reading: Option<crate::case::spec::Reading>,
+) -> String {
     let mut r = String::new();
     r += &format!(
         "weld: penetration {:.3} mm of {:.3} mm ({}), width {:.3} mm, fused area {:.3} mm^2 at x = {:.2} mm{}\n",
@@ -146,7 +150,7 @@ fn weld_lines(w: &crate::weld::WeldAnswers, s: &Summary) -> String {
         w.width_m * 1e3,
         w.fusion_area_m2 * 1e6,
         w.section_x_m * 1e3,
-        match s.weld_reading {
+        match reading {
             Some(crate::case::spec::Reading::Quadratic) => " (weld.reading = \"quadratic\")",
             _ => "",
         }
@@ -214,7 +218,7 @@ pub fn report(s: &Summary, out: &std::path::Path) -> String {
     r += &format!("case: {}\n", s.case);
     r += &format!("adapter: {}\n", s.adapter);
     if let Some(w) = &s.weld {
-        r += &weld_lines(w, s);
+        r += &weld_lines(w, s.beam_void, s.weld_reading);
     }
     if let Some(w) = &s.narrow_cone_warning {
         r += &format!("warning: {w}\n");
