@@ -49,7 +49,7 @@ fn wall_weight_of(i: u32, inf: u32) -> f32 {
     for (var k = span.x; k < span.y; k = k + 1u) {
         let n = list_neighbour(k, p.xyz);
         if (absorbs(n.info)) {
-            around = around + n.p.w * kernel_w(n.len);
+            around = around + n.p.w * kernel_w_h(n.len, pair_h(inf, n.info));
         }
     }
     if (around > 0.0) {
@@ -73,11 +73,12 @@ fn per_particle(i: u32) {
     for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
         let j = entry_index(e);
-        if (has(info[j], REMOVED)) {
+        let infj = info[j];
+        if (has(infj, REMOVED)) {
             let w = wall_weight[j];
             if (w > 0.0) {
                 let r = p.xyz - (pos[j].xyz + entry_shift(e));
-                gathered = gathered + w * kernel_w(length(r));
+                gathered = gathered + w * kernel_w_h(length(r), pair_h(inf, infj));
             }
         }
     }

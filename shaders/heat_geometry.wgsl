@@ -50,7 +50,8 @@ fn per_particle(i: u32) {
     let vi = pi.w / vel[i].w;
     let ai0 = corr[i];
     let ai1 = corr_cross[i];
-    let fixed_i = has(info[i], FIXED);
+    let inf_i = info[i];
+    let fixed_i = has(inf_i, FIXED);
     let changed_i = may_have_changed(i);
     for (var k = span.x; k < span.y; k = k + 1u) {
         let e = nbr_list[k];
@@ -68,16 +69,16 @@ fn per_particle(i: u32) {
                               + directional(corr[j], corr_cross[j], dir)),
                        0.0, MAX_PAIR_FACTOR);
         let vj = pj.w / vel[j].w;
-        var g = -2.0 * (vi * kernel_dw(len) / len) * vj * cf;
+        let infj = info[j];
+        var g = -2.0 * (vi * kernel_dw_h(len, pair_h(inf_i, infj)) / len) * vj * cf;
         // The face correction applies to pairs of one free and one fixed particle, from
         // either side, so that geo stays symmetric.
-        let infj = info[j];
         if (has(infj, FIXED) && !fixed_i) {
             let box = bodies[body_of(infj)];
             g = g / outside_fraction(pi.xyz, qj, box.min + shift, box.max + shift);
         } else if (fixed_i && !has(infj, FIXED)) {
             // i is the fixed one: its box is where i is, and the segment runs from j's image.
-            let box = bodies[body_of(info[i])];
+            let box = bodies[body_of(inf_i)];
             g = g / outside_fraction(qj, pi.xyz, box.min, box.max);
         }
         geo[k] = g;

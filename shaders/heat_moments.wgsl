@@ -44,10 +44,12 @@ fn per_particle(i: u32) {
     }
     corr[i] = vec4<f32>(1.0, 1.0, 1.0, 0.0);
     corr_cross[i] = vec2<f32>(0.0);
-    if (has(info[i], REMOVED)) {
+    let inf_i = info[i];
+    if (has(inf_i, REMOVED)) {
         return;
     }
     let pi = pos[i].xyz;
+    // (params.inv_h only scales the system: with refined bodies each pair's W' has its own h.)
     let inv_h = params.inv_h;
     // m[6 p + q] = sum_j w_j rr_p(d) rr_q(d) s_q / |d|^2, d = r / h (dimensionless), s_q = 1 on
     // the diagonal components and 2 off it (e.A.e counts Axy twice).
@@ -59,7 +61,7 @@ fn per_particle(i: u32) {
             continue;
         }
         let vj = nb.p.w / vel[nb.j].w;
-        let w = -vj * kernel_dw(nb.len) / nb.len;
+        let w = -vj * kernel_dw_h(nb.len, pair_h(inf_i, nb.info)) / nb.len;
         let d = nb.r * inv_h;
         let rr = components(d);
         let inv_d2 = 1.0 / dot(d, d);

@@ -26,11 +26,12 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>) {
     for (var s = 0u; s < segments; s = s + 1u) {
         let seg = cell_segment(c, s);
         for (var j = seg.a; j < seg.b; j = j + 1u) {
-            if (has(info[j], REMOVED)) {
+            let infj = info[j];
+            if (has(infj, REMOVED)) {
                 continue;
             }
             let pj = pos[j];
-            let w = kernel_w(length(x - (pj.xyz + seg.offset)));
+            let w = kernel_w_h(length(x - (pj.xyz + seg.offset)), particle_h(infj));
             if (w > 0.0) {
                 let vw = pj.w / vel[j].w * w;
                 num = num + vw * thermal[j].x;

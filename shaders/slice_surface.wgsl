@@ -68,10 +68,11 @@ fn main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(num_workgroups) 
                     continue;
                 }
                 let vol = nb.p.w / vel[j].w;
+                let hj = particle_h(nb.info);
                 let zl = z_low - pz;
                 let zh = z_high - pz;
-                let wl = vol * keep_low * kernel_w4(sqrt(d2 + zl * zl));
-                let wh = vol * keep_high * kernel_w4(sqrt(d2 + zh * zh));
+                let wl = vol * keep_low * kernel_w4_h(sqrt(d2 + zl * zl), hj);
+                let wh = vol * keep_high * kernel_w4_h(sqrt(d2 + zh * zh), hj);
                 if (any(wl > vec4<f32>(0.0)) || any(wh > vec4<f32>(0.0))) {
                     let f = slice_fields[j];
                     occ_low = occ_low + wl;

@@ -4,7 +4,7 @@
 //! names them and never spells a number.
 
 /// Bits of a particle's `info` word; the body index sits in bits 8..16, the material index in
-/// bits 16..24.
+/// bits 16..24, the refinement level in bits 24..27.
 pub mod flags {
     /// held at its body's fixed temperature (Dirichlet boundary)
     pub const FIXED: u32 = 1;
@@ -26,6 +26,8 @@ pub mod flags {
     pub const LEFT_NOW: u32 = 128;
     pub const BODY_SHIFT: u32 = 8;
     pub const MATERIAL_SHIFT: u32 = 16;
+    /// the body's refinement level (bits 24..27): smoothing length h / 2^level
+    pub const LEVEL_SHIFT: u32 = 24;
 }
 
 /// The hottest-particle partial of the end of a heat step reads this where an enthalpy or a
@@ -163,6 +165,7 @@ pub fn wgsl_prelude() -> String {
         ("LEFT_NOW", LEFT_NOW),
         ("BODY_SHIFT", BODY_SHIFT),
         ("MATERIAL_SHIFT", MATERIAL_SHIFT),
+        ("LEVEL_SHIFT", LEVEL_SHIFT),
         ("FLAG_PENDING", flow_flags::PENDING),
         ("FLAG_HALT", flow_flags::HALT),
         ("FLAG_ERROR", flow_flags::ERROR),

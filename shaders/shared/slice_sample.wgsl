@@ -59,7 +59,7 @@ fn sample_at(x: vec3<f32>) -> SlicePixel {
                 if (!nb.live) {
                     continue;
                 }
-                let wk = kernel_w(nb.len);
+                let wk = kernel_w_h(nb.len, particle_h(nb.info));
                 if (wk > 0.0) {
                     let vw = nb.p.w / vel[j].w * wk;
                     occupancy = occupancy + vw;

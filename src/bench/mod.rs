@@ -58,7 +58,20 @@ pub fn neighbours(gpu: &Gpu, sizes: &[u64], report: &mut Report, progress: &dyn 
         let pos_b = buffer::storage_init(gpu, "pos", &pos);
         let rho_b = buffer::storage_zeroed(gpu, "density", n * 4);
         let grid = Grid::new([len; 3], [false; 3], 2.0 * h).unwrap();
-        let mut nb = Neighbours::new(gpu, grid, h, dx, None, n as u32, &pos_b, &[(&pos_b, 4)]);
+        // Every particle at level 0: the info words are only read where smoothing lengths mix.
+        let info_b = buffer::storage_zeroed(gpu, "info", n * 4);
+        let mut nb = Neighbours::new(
+            gpu,
+            grid,
+            h,
+            dx,
+            None,
+            n as u32,
+            &pos_b,
+            &info_b,
+            false,
+            &[(&pos_b, 4)],
+        );
         nb.rebuild(gpu, None);
         let pairs = nb.list.entries;
         let sort_t = best_of(3, || {

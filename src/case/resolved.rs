@@ -18,9 +18,12 @@ pub struct Body {
     pub velocity: [f64; 3],
     /// particles along each axis
     pub counts: [u32; 3],
-    /// lattice spacing along each axis (m): the extent over the count, within 0.5 dx of dx
+    /// lattice spacing along each axis (m): the extent over the count, within half a spacing
+    /// of the body's nominal spacing, dx / 2^level
     pub spacing: [f64; 3],
     pub shape: spec::Shape,
+    /// refinement level: nominal spacing dx / 2^level, smoothing length h / 2^level
+    pub level: u32,
 }
 
 impl Body {
@@ -91,6 +94,15 @@ impl Case {
     pub fn dx(&self) -> f64 {
         self.spec.numerics.dx
     }
+    /// Whether some body is refined, so that smoothing lengths differ between particles.
+    pub fn mixed_h(&self) -> bool {
+        self.bodies.iter().any(|b| b.level > 0)
+    }
+    /// The finest nominal spacing of any body (m): dx / 2^(deepest level).
+    pub fn finest_dx(&self) -> f64 {
+        let level = self.bodies.iter().map(|b| b.level).max().unwrap_or(0);
+        self.dx() / f64::from(1u32 << level)
+    }
     pub fn particles(&self) -> u64 {
         self.bodies.iter().map(Body::particles).sum()
     }
@@ -118,9 +130,25 @@ impl Case {
     pub fn beam(&self) -> Option<&spec::Beam> {
         self.spec.beam.as_ref()
     }
-    /// The beam's spot radius in particle spacings.
+    /// The beam's spot radius in particle spacings: the spacing of the finest body at the
+    /// surface whose y-range holds the beam's axis (refined bodies along the joint), else dx.
     pub fn cone_radius_spacings(&self) -> Option<f64> {
-        self.beam().map(|b| b.spot_radius / self.dx())
+        self.beam().map(|b| b.spot_radius / self.beam_dx())
+    }
+    /// The nominal spacing under the beam (m): see [`Case::cone_radius_spacings`].
+    pub fn beam_dx(&self) -> f64 {
+        let Some(b) = self.beam() else {
+            return self.dx();
+        };
+        let top = b.surface_z.unwrap_or_else(|| self.top());
+        let y = b.start[1];
+        self.bodies
+            .iter()
+            .filter(|body| (body.max[2] - top).abs() < 0.5 * self.dx())
+            .filter(|body| body.min[1] <= y && y <= body.max[1])
+            .map(|body| body.level)
+            .max()
+            .map_or(self.dx(), |level| self.dx() / f64::from(1u32 << level))
     }
     /// A warning when the cone is too narrow for its spacing to resolve the penetration depth
     /// (under [`RESOLVED_CONE_SPACINGS`]), with what to do; None otherwise.
@@ -132,7 +160,8 @@ impl Case {
                  the pool's tip is narrower than a particle and the penetration depth moves with \
                  numerics.dx (on 4 mm plates from dx to dx/2: 6.0% at 1.2 spacings, 5.9% at 1.6, \
                  4.5% at 2.0, 2.7% at 2.4); `ebweld converge` gives its error; \
-                 numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings",
+                 numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings \
+                 (or refine the bodies along the joint: [[body]] refine)",
                 self.dx() * r / RESOLVED_CONE_SPACINGS
             )
         })

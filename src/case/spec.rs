@@ -173,7 +173,15 @@ pub struct BodySpec {
     /// "box" (the default) or "ellipsoid": the ellipsoid inscribed in the box (a drop)
     #[serde(default)]
     pub shape: Shape,
+    /// levels of refinement: the body's spacing is numerics.dx / 2^refine, and its particles'
+    /// smoothing length shrinks with it (0 to MAX_REFINE; conduction-only cases)
+    #[serde(default)]
+    pub refine: u32,
 }
+
+/// Most levels a body may be refined by (`refine`): a particle's level is three bits of its
+/// info word.
+pub const MAX_REFINE: u32 = 3;
 
 /// A body's shape within its box.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]

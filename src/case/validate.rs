@@ -184,6 +184,30 @@ fn check_beam(c: &mut Checker, b: &spec::Beam, dx: f64) {
     }
 }
 
+/// Refined bodies (`refine`) are for conduction: the heat kernels take a pair's smoothing length
+/// as the mean of its two, but the melt's kernels, the gas and the planar kernel keep one.
+fn check_refinement(c: &mut Checker, spec: &CaseFile, bodies: &[Body]) {
+    let Some(i) = bodies.iter().position(|b| b.level > 0) else {
+        return;
+    };
+    let key = format!("body[{i}].refine");
+    if spec.physics.flow {
+        c.fail(
+            &key,
+            "refined bodies run conduction only: set physics.flow = false or refine = 0",
+        );
+    }
+    if spec.physics.vapour == spec::Vapour::Gas {
+        c.fail(&key, "refined bodies need physics.vapour = \"remove\"");
+    }
+    if spec.domain.dimensions == 2 {
+        c.fail(
+            &key,
+            "a planar case (domain.dimensions = 2) has one layer: refine = 0",
+        );
+    }
+}
+
 /// Every body with its material resolved (built-ins added to `materials` as they are named)
 /// and its lattice fixed.
 fn resolve_bodies(
@@ -218,7 +242,15 @@ fn resolve_bodies(
         if domain_ok {
             within_domain(c, &key, b, d);
         }
-        let (counts, spacing) = lattice(c, &key, b, n.dx, dx_ok);
+        if b.refine > spec::MAX_REFINE {
+            c.fail(
+                format!("{key}.refine"),
+                format!("at most {} levels, got {}", spec::MAX_REFINE, b.refine),
+            );
+        }
+        let level = b.refine.min(spec::MAX_REFINE);
+        let body_dx = n.dx / f64::from(1u32 << level);
+        let (counts, spacing) = lattice(c, &key, b, body_dx, dx_ok);
         if b.shape == spec::Shape::Ellipsoid && b.fixed_temperature.is_some() {
             // The fixed-temperature face correction (heat_geometry.wgsl) knows boxes only.
             c.fail(
@@ -239,6 +271,7 @@ fn resolve_bodies(
                 counts,
                 spacing,
                 shape: b.shape,
+                level,
             });
         }
     }
@@ -384,6 +417,7 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
     check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
     check_dimensions(&mut c, &spec, periodic, domain_ok && n.dx.is_finite());
+    check_refinement(&mut c, &spec, &bodies);
     super::validate_material::check_melt_properties(&mut c, &spec, &bodies, &materials);
 
     if !c.errors.is_empty() {

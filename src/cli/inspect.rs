@@ -181,6 +181,13 @@ fn print_bodies(c: &case::Case) {
         if b.rigid {
             extra += ", rigid";
         }
+        if b.level > 0 {
+            extra += &format!(
+                ", refine = {}: spacing and h / {}",
+                b.level,
+                1u32 << b.level
+            );
+        }
         println!(
             "  {}: {} particles ({} x {} x {}), {}, {} K{}",
             b.name,
@@ -192,14 +199,16 @@ fn print_bodies(c: &case::Case) {
             b.initial_temperature,
             extra
         );
+        let nominal = c.dx() / f64::from(1u32 << b.level);
         let dev = b
             .spacing
             .iter()
-            .map(|s| (s / c.dx() - 1.0).abs())
+            .map(|s| (s / nominal - 1.0).abs())
             .fold(0.0, f64::max);
         if dev > 0.01 {
+            let of = if b.level > 0 { "its spacing" } else { "dx" };
             println!(
-                "    lattice spacing {:.4?} mm differs from dx by {:.1}% to fit the body",
+                "    lattice spacing {:.4?} mm differs from {of} by {:.1}% to fit the body",
                 b.spacing.map(|s| s * 1e3),
                 dev * 100.0
             );

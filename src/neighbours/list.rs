@@ -59,6 +59,7 @@ pub struct NeighbourList {
     count_b: Bindings,
     params: wgpu::Buffer,
     pos: wgpu::Buffer,
+    info: wgpu::Buffer,
     cell_start: wgpu::Buffer,
     whole: Chunk,
 }
@@ -129,6 +130,7 @@ fn bind_count(
     k: &Kernel,
     params: &wgpu::Buffer,
     pos: &wgpu::Buffer,
+    info: &wgpu::Buffer,
     cell_start: &wgpu::Buffer,
     offsets: &wgpu::Buffer,
     whole: &Chunk,
@@ -140,6 +142,7 @@ fn bind_count(
         &[
             ("params", params.into()),
             ("pos", pos.into()),
+            ("info", info.into()),
             ("cell_start", cell_start.into()),
             ("nbr_offset", offsets.into()),
             ("chunk", (&whole.uniform).into()),
@@ -154,6 +157,7 @@ impl NeighbourList {
         params: &wgpu::Buffer,
         n: u32,
         pos: &wgpu::Buffer,
+        info: &wgpu::Buffer,
         cell_start: &wgpu::Buffer,
         expected_per_particle: u32,
     ) -> NeighbourList {
@@ -172,7 +176,7 @@ impl NeighbourList {
         let fill = gpu.kernel("neighbours", &[("FILL", 1.0)]);
         let whole = chunk(gpu, (0, n, 0, 0));
         let count_b = bind_count(
-            gpu, &count, params, pos, cell_start, &offsets, &whole, &page.buf,
+            gpu, &count, params, pos, info, cell_start, &offsets, &whole, &page.buf,
         );
         NeighbourList {
             n,
@@ -189,6 +193,7 @@ impl NeighbourList {
             count_b,
             params: params.clone(),
             pos: pos.clone(),
+            info: info.clone(),
             cell_start: cell_start.clone(),
             whole,
         }
@@ -215,6 +220,7 @@ impl NeighbourList {
                 &self.count,
                 &self.params,
                 &self.pos,
+                &self.info,
                 &self.cell_start,
                 &self.offsets,
                 &self.whole,
@@ -232,6 +238,7 @@ impl NeighbourList {
         vec![
             ("params", (&self.params).into()),
             ("pos", (&self.pos).into()),
+            ("info", (&self.info).into()),
             ("cell_start", (&self.cell_start).into()),
             ("nbr_offset", (&self.offsets).into()),
         ]

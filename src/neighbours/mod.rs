@@ -27,7 +27,9 @@ pub struct Neighbours {
 impl Neighbours {
     /// `pos` holds positions (xyz relative to the domain minimum, w free); `arrays` are the
     /// particle arrays (buffer, 32-bit words per particle) to keep in cell order, `pos` included.
-    /// `spacing`: the particles' lattice spacing, for the list's first capacity.
+    /// `spacing`: the particles' lattice spacing, for the list's first capacity. `info` holds
+    /// each particle's flags and refinement level; with `mixed_h` a pair is a neighbour within
+    /// the support of its mean smoothing length (kernel.wgsl).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         gpu: &Gpu,
@@ -37,13 +39,15 @@ impl Neighbours {
         layer: Option<f64>,
         n: u32,
         pos: &wgpu::Buffer,
+        info: &wgpu::Buffer,
+        mixed_h: bool,
         arrays: &[(&wgpu::Buffer, u32)],
     ) -> Neighbours {
-        let params = Params::new(n, &grid, h, crate::sph::kernel::norm(h, layer));
+        let params = Params::new(n, &grid, h, crate::sph::kernel::norm(h, layer), mixed_h);
         let params_buf = buffer::uniform(gpu, "params", &params);
         let sort = CellSort::new(gpu, &params_buf, n, grid.cells(), pos, arrays);
         let expected = list_entries_per_particle(grid.radius, spacing, layer.is_some());
-        let list = NeighbourList::new(gpu, &params_buf, n, pos, &sort.cell_start, expected);
+        let list = NeighbourList::new(gpu, &params_buf, n, pos, info, &sort.cell_start, expected);
         Neighbours {
             grid,
             params,

@@ -28,12 +28,18 @@ crate::shared_struct! {
         pub inv_h: f32,
         /// cells scanned on each side of a particle's own along each axis (Grid::reach)
         pub reach: u32,
+        /// 1 where refined bodies give particles smoothing lengths h / 2^level (kernel.wgsl),
+        /// 0 where every particle has h
+        pub mixed_h: u32,
+        pub _pad0: u32,
+        pub _pad1: u32,
+        pub _pad2: u32,
     }
 }
 
 impl Params {
     /// `kernel_norm`: crate::sph::kernel::norm for the case's dimensions.
-    pub fn new(particles: u32, grid: &Grid, h: f64, kernel_norm: f64) -> Params {
+    pub fn new(particles: u32, grid: &Grid, h: f64, kernel_norm: f64, mixed_h: bool) -> Params {
         let p = |b: bool| b as u32;
         Params {
             dims: grid.dims,
@@ -48,6 +54,10 @@ impl Params {
             kernel_norm: kernel_norm as f32,
             inv_h: (1.0 / h) as f32,
             reach: grid.reach,
+            mixed_h: mixed_h as u32,
+            _pad0: 0,
+            _pad1: 0,
+            _pad2: 0,
         }
     }
 }

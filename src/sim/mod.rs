@@ -126,6 +126,8 @@ impl Simulation {
             case.layer(),
             n,
             &state.pos,
+            &state.info,
+            case.mixed_h(),
             &arrays,
         );
         nb.rebuild(gpu, None);

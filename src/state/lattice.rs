@@ -69,8 +69,10 @@ pub fn fill(case: &Case) -> ParticleSet {
         if b.rigid {
             f |= flags::RIGID;
         }
-        let info =
-            f | (bi as u32) << flags::BODY_SHIFT | (b.material as u32) << flags::MATERIAL_SHIFT;
+        let info = f
+            | (bi as u32) << flags::BODY_SHIFT
+            | (b.material as u32) << flags::MATERIAL_SHIFT
+            | b.level << flags::LEVEL_SHIFT;
         let first = p.pos.len() as u32;
         for xa in b.lattice() {
             let x: [f64; 3] = [0, 1, 2].map(|a| xa[a] - o[a]);

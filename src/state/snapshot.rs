@@ -99,6 +99,10 @@ impl Snapshot {
     pub fn fused(&self, i: usize) -> bool {
         self.has(i, flags::FUSED)
     }
+    /// The refinement level of the particle's body (smoothing length h / 2^level).
+    pub fn level(&self, i: usize) -> u32 {
+        self.info[i] >> flags::LEVEL_SHIFT & 7
+    }
     pub fn material(&self, i: usize) -> usize {
         (self.info[i] >> flags::MATERIAL_SHIFT & 0xff) as usize
     }

@@ -34,6 +34,19 @@ pub enum Sides {
 /// solver ("cg" or "jacobi"), the step as a diffusion number dt alpha / dx^2 (a fixed step, so
 /// that the spatial order is measured with the time error following dx^2).
 pub fn case_text(per_length: u32, sides: Sides, solver: &str, diffusion_number: f64) -> String {
+    case_text_refined(per_length, sides, solver, diffusion_number, None)
+}
+
+/// The same bar with its part nearest the held face, up to x = `refined` (m), a body of its
+/// own refined once (`refine = 1`: spacing and smoothing length halved), and the held wall
+/// with it, so that the heat front crosses one interface between the two lattices.
+pub fn case_text_refined(
+    per_length: u32,
+    sides: Sides,
+    solver: &str,
+    diffusion_number: f64,
+    refined: Option<f64>,
+) -> String {
     let dx = DIFFUSION_LENGTH / per_length as f64;
     // erfc(x / 2) at x = 6 diffusion lengths is 2e-5: the adiabatic far end is as good as an
     // infinite bar at the errors measured here (at 5 lengths, 4e-4, it is not: the error at
@@ -46,6 +59,16 @@ pub fn case_text(per_length: u32, sides: Sides, solver: &str, diffusion_number: 
         Sides::Free => ("[]", side, 3),
         Sides::Planar => (r#"["z"]"#, dx, 2),
         Sides::PlanarFree => ("[]", dx, 2),
+    };
+    let bar = |name: &str, x0: f64, x1: f64, refine: u32| {
+        format!(
+            "[[body]]\nname = \"{name}\"\nmin = [{x0}, 0.0, 0.0]\nmax = [{x1}, {across}, {side}]\n\
+             material = \"bar\"\ninitial_temperature = {T_INITIAL}\nrefine = {refine}\n"
+        )
+    };
+    let bars = match refined {
+        None => bar("bar", 0.0, len, 0),
+        Some(cut) => bar("bar, refined", 0.0, cut, 1) + "\n" + &bar("bar", cut, len, 0),
     };
     format!(
         r#"
@@ -66,14 +89,9 @@ max = [0.0, {across}, {side}]
 material = "bar"
 initial_temperature = {T_WALL}
 fixed_temperature = {T_WALL}
+refine = {wall_refine}
 
-[[body]]
-name = "bar"
-min = [0.0, 0.0, 0.0]
-max = [{len}, {across}, {side}]
-material = "bar"
-initial_temperature = {T_INITIAL}
-
+{bars}
 [numerics]
 dx = {dx}
 end_time = {t_end}
@@ -82,27 +100,31 @@ tolerance = 1e-6
 heat_dt = {dt}
 "#,
         xmin = -wall,
+        wall_refine = u32::from(refined.is_some()),
         dt = diffusion_number * dx * dx / ALPHA,
         t_end = end_time(),
         material = super::materials::constant_steel("bar"),
     )
 }
 
-/// Relative L2 error of the bar's profile against erfc(x / (2 sqrt(alpha t))), x measured from
-/// the held face; and the profile (x, (T - T_i) / (T_wall - T_i)) along the bar.
+/// Relative L2 error (volume-weighted) of the bar's profile against erfc(x / (2 sqrt(alpha t))), x measured from
+/// the held face; and the profile (x, (T - T_i) / (T_wall - T_i)) along the bar (every body
+/// but the held wall, body 0: a bar may be cut into bodies of different refinement).
 pub fn error(snap: &Snapshot, t: f64) -> (f64, Vec<(f64, f64)>) {
     let mut num = 0.0;
     let mut den = 0.0;
     let mut profile = Vec::new();
     for i in 0..snap.len() {
-        if snap.body(i) != 1 {
+        if snap.body(i) == 0 {
             continue;
         }
         let x = snap.pos[i][0];
         let theta = (snap.temperature[i] - T_INITIAL) / (T_WALL - T_INITIAL);
         let exact = erfc(x / (2.0 * (ALPHA * t).sqrt()));
-        num += (theta - exact).powi(2);
-        den += exact * exact;
+        // Weighted by volume, so that a refined part counts for its length, not its particles.
+        let v = snap.mass[i] / snap.density[i];
+        num += v * (theta - exact).powi(2);
+        den += v * exact * exact;
         profile.push((x, theta));
     }
     ((num / den).sqrt(), profile)

@@ -27,8 +27,14 @@ pub struct FusionField<'a> {
     phi: Vec<f64>,
     volume: Vec<f64>,
     cells: HashMap<[i64; 3], Vec<usize>>,
+    /// the largest smoothing length (m): the cells' edge is its support
     h: f64,
+    /// each particle's smoothing length over h (1 but in refined bodies: 2^-level)
+    h_scale: Vec<f64>,
+    /// the finest spacing (m): samples are a quarter of it apart
     pub dx: f64,
+    /// numerics.dx, the spacing of unrefined bodies (m)
+    case_dx: f64,
     /// the axes the particles span: all three, or x and z in a planar case
     axes: &'static [usize],
     pub(crate) reading: Reading,
@@ -63,13 +69,18 @@ impl<'a> FusionField<'a> {
             &[0, 1, 2]
         };
         let reading = case.spec.weld.reading;
+        let h_scale = (0..s.len())
+            .map(|i| 1.0 / f64::from(1u32 << s.level(i)))
+            .collect();
         FusionField {
             s,
             phi,
             volume,
             cells,
             h,
-            dx: case.dx(),
+            h_scale,
+            dx: case.finest_dx(),
+            case_dx: case.dx(),
             axes,
             reading,
         }
@@ -97,7 +108,8 @@ impl<'a> FusionField<'a> {
                         let r =
                             ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2))
                                 .sqrt();
-                        let w = self.volume[j] * kernel::w(r, self.h);
+                        // Each particle's own smoothing length (refined bodies: finer).
+                        let w = self.volume[j] * kernel::w(r, self.h * self.h_scale[j]);
                         if keep && w > 0.0 {
                             near.push((j, w));
                         }
@@ -134,7 +146,9 @@ impl<'a> FusionField<'a> {
         for &(j, w) in near {
             let q = self.s.pos[j];
             let u = [0, 1, 2].map(|a| (q[a] - p[a]) / self.dx);
-            self.basis(u, quadratic, &mut basis);
+            // The particle's cell, in finest spacings (h scales with the spacing).
+            let cell = self.case_dx * self.h_scale[j] / self.dx;
+            self.basis(u, quadratic, cell * cell, &mut basis);
             for r in 0..n {
                 let wb = w * basis[r];
                 rhs[r] += wb * self.phi[j];
@@ -156,8 +170,9 @@ impl<'a> FusionField<'a> {
     }
 
     /// The polynomial's terms at u (in spacings from the point): 1, u_a, and for a quadratic
-    /// u_a^2 + 1/12 (the mean of u_a^2 over a unit cell centred at u) and u_a u_b.
-    fn basis(&self, u: [f64; 3], quadratic: bool, out: &mut [f64; MAX_TERMS]) {
+    /// u_a^2 + c^2/12 (the mean of u_a^2 over the particle's cell of edge c, in spacings,
+    /// centred at u: `cell2` = c^2) and u_a u_b.
+    fn basis(&self, u: [f64; 3], quadratic: bool, cell2: f64, out: &mut [f64; MAX_TERMS]) {
         out[0] = 1.0;
         let mut k = 1;
         for &a in self.axes {
@@ -166,7 +181,7 @@ impl<'a> FusionField<'a> {
         }
         if quadratic {
             for (i, &a) in self.axes.iter().enumerate() {
-                out[k] = u[a] * u[a] + 1.0 / 12.0;
+                out[k] = u[a] * u[a] + cell2 / 12.0;
                 k += 1;
                 for &b in &self.axes[i + 1..] {
                     out[k] = u[a] * u[b];

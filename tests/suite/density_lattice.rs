@@ -29,6 +29,8 @@ fn lattice_density(
     let pos_b = buffer::storage_init(gpu, "pos", &pos);
     let id_b = buffer::storage_init(gpu, "id", &ids);
     let rho_b = buffer::storage_zeroed(gpu, "rho", n as u64 * 4);
+    // every particle at level 0 (one smoothing length)
+    let info_b = buffer::storage_zeroed(gpu, "info", n as u64 * 4);
     let len = side as f64 * dx;
     let grid = Grid::new([len; 3], [false; 3], 2.0 * h).unwrap();
     let mut nb = Neighbours::new(
@@ -39,6 +41,8 @@ fn lattice_density(
         None,
         n,
         &pos_b,
+        &info_b,
+        false,
         &[(&pos_b, 4), (&id_b, 1)],
     );
     if let Some(l) = binding_limit {

@@ -130,6 +130,65 @@ fn free_side_faces_match_erfc_as_well_as_periodic_ones() {
     }
 }
 
+/// A refined body (`refine = 1`: spacing and smoothing length halved) beside an unrefined one,
+/// the heat front crossing their interface: the free-faced 3D bar at 10 particles per diffusion
+/// length with its first diffusion length refined to 20, against erfc and against the same bar
+/// uniform at 10 and at 20 per length, all at one step (that of 20 per length at diffusion
+/// number 1). Pairs across the interface take the mean of their two smoothing lengths
+/// (kernel.wgsl), and the free-surface correction's moments are taken with it. Measured
+/// (2026-12-24): 1.98e-3 against 1.10e-3 and 6.3e-4 uniform: the interface costs more than the
+/// refinement gains on this bar, whose front crosses it; with the pairs' conductances taken at
+/// the coarse h instead, the refined bar is 1.46e-2 off, which the 1% bound catches.
+#[test]
+fn a_refined_body_conducts_across_its_interface_as_erfc_says() {
+    let run = |n: u32, refined: Option<f64>| {
+        let number = (n as f64 / 20.0).powi(2);
+        run_bar_with(&erfc_bar::case_text_refined(
+            n,
+            Sides::Free,
+            "cg",
+            number,
+            refined,
+        ))
+    };
+    let coarse = run(10, None);
+    let fine = run(20, None);
+    let mixed = run(10, Some(erfc_bar::DIFFUSION_LENGTH));
+    println!(
+        "free-faced 3D bar against erfc: relative L2 error {:.3e} uniform at 10 per diffusion \
+         length, {:.3e} uniform at 20, {:.3e} at 10 with its first length refined to 20 \
+         (energy balance {:.1e}; {:.2} s, {:.2} s, {:.2} s)",
+        coarse.error, fine.error, mixed.error, mixed.balance, coarse.wall, fine.wall, mixed.wall
+    );
+    // Within the 1% every free-faced bar must meet (above), and all its heat through the held
+    // face: no energy made or lost at the interface.
+    assert!(mixed.error <= 0.01, "refined bar error {:.3e}", mixed.error);
+    assert!(
+        mixed.balance <= 1e-4,
+        "energy balance {:.1e}",
+        mixed.balance
+    );
+    // Where the error is: each part of the bar against erfc (the interface resists the flux a
+    // little, so the front beyond it is colder than on either uniform lattice: README).
+    let part = |o: &Outcome, from: f64, to: f64| {
+        let t = erfc_bar::end_time();
+        let (mut num, mut den) = (0.0, 0.0);
+        for &(x, theta) in o.profile.iter().filter(|p| p.0 >= from && p.0 < to) {
+            let exact = ebweld::validation::special::erfc(x / (2.0 * (erfc_bar::ALPHA * t).sqrt()));
+            num += (theta - exact).powi(2);
+            den += exact * exact;
+        }
+        (num / den).sqrt()
+    };
+    let cut = erfc_bar::DIFFUSION_LENGTH;
+    let (mixed_in, fine_in) = (part(&mixed, 0.0, cut), part(&fine, 0.0, cut));
+    let (mixed_out, coarse_out) = (part(&mixed, cut, 1.0), part(&coarse, cut, 1.0));
+    println!(
+        "refined part: {mixed_in:.3e} against {fine_in:.3e} uniform at 20; beyond the \
+         interface: {mixed_out:.3e} against {coarse_out:.3e} uniform at 10"
+    );
+}
+
 #[test]
 fn jacobi_and_cg_agree_and_cg_needs_fewer_iterations() {
     let cg = run_bar(10, Sides::Periodic, "cg");

@@ -25,9 +25,11 @@ fn shifts(periodic: bool) -> Vec<i32> {
 }
 
 /// Pairs closer than `radius`, in f64; pairs within a relative 1e-5 of the radius go to
-/// `ambiguous` (f32 positions on the GPU cannot decide them the same way).
-fn cpu_pairs(pts: &[[f64; 3]], grid: &Grid, use_grid: bool) -> (PairSet, PairSet) {
-    let r2 = grid.radius * grid.radius;
+/// `ambiguous` (f32 positions on the GPU cannot decide them the same way). With refinement
+/// `levels` (smoothing length h / 2^level), a pair's radius is the support of the mean of its
+/// two smoothing lengths.
+fn cpu_pairs(pts: &[[f64; 3]], levels: &[u32], grid: &Grid, use_grid: bool) -> (PairSet, PairSet) {
+    let scale = |i: usize| 1.0 / f64::from(1u32 << levels[i]);
     let l = grid.length;
     let mut sure = PairSet::new();
     let mut ambiguous = PairSet::new();
@@ -39,6 +41,7 @@ fn cpu_pairs(pts: &[[f64; 3]], grid: &Grid, use_grid: bool) -> (PairSet, PairSet
             .map(|k| pts[a][k] - (pts[b][k] + s[k] as f64 * l[k]))
             .collect();
         let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        let r2 = (grid.radius * 0.5 * (scale(a) + scale(b))).powi(2);
         let key = (a as u32, b as u32, image_code(s));
         if (d2 - r2).abs() < 1e-5 * r2 {
             ambiguous.insert(key);
@@ -97,7 +100,7 @@ fn cpu_pairs(pts: &[[f64; 3]], grid: &Grid, use_grid: bool) -> (PairSet, PairSet
 }
 
 /// Runs the GPU search and returns its pairs in input indices.
-fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
+fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], levels: &[u32], grid: &Grid) -> PairSet {
     let n = pts.len() as u32;
     let pos: Vec<[f32; 4]> = pts
         .iter()
@@ -107,6 +110,10 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
     let pos_b = buffer::storage_init(gpu, "pos", &pos);
     let id_b = buffer::storage_init(gpu, "id", &ids);
     let h = grid.radius / 2.0;
+    // each particle's refinement level, where its info word holds it
+    let info: Vec<u32> = levels.iter().map(|l| l << 24).collect();
+    let info_b = buffer::storage_init(gpu, "info", &info);
+    let mixed = levels.iter().any(|&l| l > 0);
     let mut nb = Neighbours::new(
         gpu,
         grid.clone(),
@@ -116,7 +123,9 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
         None,
         n,
         &pos_b,
-        &[(&pos_b, 4), (&id_b, 1)],
+        &info_b,
+        mixed,
+        &[(&pos_b, 4), (&id_b, 1), (&info_b, 1)],
     );
     nb.rebuild(gpu, None);
     let ids: Vec<u32> = buffer::read(gpu, &id_b, 0, n as u64);
@@ -142,8 +151,12 @@ fn gpu_pairs(gpu: &Gpu, pts: &[[f64; 3]], grid: &Grid) -> PairSet {
 }
 
 fn check(gpu: &Gpu, what: &str, pts: &[[f64; 3]], grid: Grid) {
-    let (sure, ambiguous) = cpu_pairs(pts, &grid, pts.len() > 10_000);
-    let got = gpu_pairs(gpu, pts, &grid);
+    check_levels(gpu, what, pts, &vec![0; pts.len()], grid);
+}
+
+fn check_levels(gpu: &Gpu, what: &str, pts: &[[f64; 3]], levels: &[u32], grid: Grid) {
+    let (sure, ambiguous) = cpu_pairs(pts, levels, &grid, pts.len() > 10_000);
+    let got = gpu_pairs(gpu, pts, levels, &grid);
     let missing: Vec<_> = sure.difference(&got).take(5).collect();
     let extra: Vec<_> = got
         .difference(&sure)
@@ -183,6 +196,21 @@ fn random_sets_match_cpu_reference() {
         let grid = Grid::new([len; 3], [false; 3], radius).unwrap();
         check(&gpu, &format!("random n={n}"), &pts, grid);
     }
+}
+
+/// Refined particles (levels 0 to 3, smoothing length h / 2^level, as refined bodies give):
+/// each pair within the support of its mean smoothing length, no more.
+#[test]
+fn mixed_smoothing_lengths_match_cpu_reference() {
+    let gpu = gpu();
+    let mut rng = Rng::new(23);
+    let n = 20_000;
+    let len = 1.0;
+    let radius = len * (40.0 * 3.0 / (4.0 * std::f64::consts::PI * n as f64)).cbrt();
+    let pts = random_points(&mut rng, n, [len; 3]);
+    let levels: Vec<u32> = (0..n).map(|_| (rng.next_u64() % 4) as u32).collect();
+    let grid = Grid::new([len; 3], [false; 3], radius).unwrap();
+    check_levels(&gpu, "mixed levels", &pts, &levels, grid);
 }
 
 #[test]

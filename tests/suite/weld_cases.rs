@@ -390,7 +390,8 @@ fn tune_finds_the_power_for_a_target_depth() {
 /// second-order deconvolution of the cell means (phi - 1/24 of the lattice Laplacian) moves
 /// the coarse depth by 0.015 mm. At dx/4 the depth is 2.292 mm: the changes shrink at order
 /// 0.71, so neither level is near the converged depth (order 0.53 under "share": 2.167, 2.343,
-/// 2.465 mm; 1.55 under "transmit": 2.072, 2.207, 2.253 mm). Run it with --ignored.
+/// 2.465 mm; 1.55 under "transmit": 2.072, 2.207, 2.253 mm). Refined along the joint (the
+/// next test) the same plates meet the 5%. Run it with --ignored.
 #[test]
 #[ignore = "known failure: 6.0% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
@@ -416,6 +417,41 @@ fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
     let rel = (depths[0] / depths[1] - 1.0).abs();
     println!(
         "narrow cone: depths at dx and dx/2 differ by {:.1}%",
+        rel * 100.0
+    );
+    assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
+}
+
+/// The narrow cone refined where the pool's tip is (tests/cases/narrow_cone_refined.toml: the
+/// metal within 1 mm of the joint at half the spacing, `refine = 1`): the cone is still 1.2
+/// spacings of numerics.dx at the coarse level, and the depths at dx and dx/2 agree within the
+/// 5% that the uniform lattice misses (the test above, ignored: 6.0%).
+#[test]
+fn narrow_cone_refined_along_the_joint_has_the_same_depth_at_dx_and_half_dx() {
+    let gpu = common::gpu();
+    let text =
+        std::fs::read_to_string(root().join("tests/cases/narrow_cone_refined.toml")).unwrap();
+    let mut depths = Vec::new();
+    for dx in [0.0005, 0.00025] {
+        let t = ebweld::study::keys::set(&text, "numerics.dx", dx).unwrap();
+        let out = out_dir(&format!("narrow_cone_refined_{}", (dx * 1e6) as u64));
+        let p =
+            ebweld::study::run_point(&gpu, &t, "narrow_cone_refined.toml", &[], &[], &out).unwrap();
+        println!(
+            "narrow cone (R = {:.1} dx), refined once along the joint, dx = {:.3} mm: \
+             penetration {:.3} mm, width {:.3} mm, {} particles, {:.1} s",
+            0.0006 / dx,
+            dx * 1e3,
+            p.weld.penetration_depth_m * 1e3,
+            p.weld.width_m * 1e3,
+            p.particles,
+            p.wall_s
+        );
+        depths.push(p.weld.penetration_depth_m);
+    }
+    let rel = (depths[0] / depths[1] - 1.0).abs();
+    println!(
+        "narrow cone refined along the joint: depths at dx and dx/2 differ by {:.1}%",
         rel * 100.0
     );
     assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
