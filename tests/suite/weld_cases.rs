@@ -395,15 +395,36 @@ fn tune_finds_the_power_for_a_target_depth() {
 #[test]
 #[ignore = "known failure: 6.0% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
+    let rel = narrow_cone_depths_apart("narrow_cone.toml", "narrow cone");
+    assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
+}
+
+/// The narrow cone refined where the pool's tip is (tests/cases/narrow_cone_refined.toml: the
+/// metal within 1 mm of the joint at half the spacing, `refine = 1`): the cone is still 1.2
+/// spacings of numerics.dx at the coarse level, and the depths at dx and dx/2 agree within the
+/// 5% that the uniform lattice misses (the test above, ignored: 6.0%).
+#[test]
+fn narrow_cone_refined_along_the_joint_has_the_same_depth_at_dx_and_half_dx() {
+    let rel = narrow_cone_depths_apart(
+        "narrow_cone_refined.toml",
+        "narrow cone refined along the joint",
+    );
+    assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
+}
+
+/// Runs tests/cases/`file` at dx = 0.5 and 0.25 mm, prints each level's answers and cost, and
+/// returns how far apart the two depths are (relative).
+fn narrow_cone_depths_apart(file: &str, label: &str) -> f64 {
     let gpu = common::gpu();
-    let text = std::fs::read_to_string(root().join("tests/cases/narrow_cone.toml")).unwrap();
+    let text = std::fs::read_to_string(root().join("tests/cases").join(file)).unwrap();
     let mut depths = Vec::new();
     for dx in [0.0005, 0.00025] {
         let t = ebweld::study::keys::set(&text, "numerics.dx", dx).unwrap();
-        let out = out_dir(&format!("narrow_cone_{}", (dx * 1e6) as u64));
-        let p = ebweld::study::run_point(&gpu, &t, "narrow_cone.toml", &[], &[], &out).unwrap();
+        let stem = file.trim_end_matches(".toml");
+        let out = out_dir(&format!("{stem}_{}", (dx * 1e6) as u64));
+        let p = ebweld::study::run_point(&gpu, &t, file, &[], &[], &out).unwrap();
         println!(
-            "narrow cone (R = {:.1} dx), dx = {:.3} mm: penetration {:.3} mm, width {:.3} mm, \
+            "{label} (R = {:.1} dx), dx = {:.3} mm: penetration {:.3} mm, width {:.3} mm, \
              {} particles, {:.1} s",
             0.0006 / dx,
             dx * 1e3,
@@ -416,45 +437,10 @@ fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
     }
     let rel = (depths[0] / depths[1] - 1.0).abs();
     println!(
-        "narrow cone: depths at dx and dx/2 differ by {:.1}%",
+        "{label}: depths at dx and dx/2 differ by {:.1}%",
         rel * 100.0
     );
-    assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
-}
-
-/// The narrow cone refined where the pool's tip is (tests/cases/narrow_cone_refined.toml: the
-/// metal within 1 mm of the joint at half the spacing, `refine = 1`): the cone is still 1.2
-/// spacings of numerics.dx at the coarse level, and the depths at dx and dx/2 agree within the
-/// 5% that the uniform lattice misses (the test above, ignored: 6.0%).
-#[test]
-fn narrow_cone_refined_along_the_joint_has_the_same_depth_at_dx_and_half_dx() {
-    let gpu = common::gpu();
-    let text =
-        std::fs::read_to_string(root().join("tests/cases/narrow_cone_refined.toml")).unwrap();
-    let mut depths = Vec::new();
-    for dx in [0.0005, 0.00025] {
-        let t = ebweld::study::keys::set(&text, "numerics.dx", dx).unwrap();
-        let out = out_dir(&format!("narrow_cone_refined_{}", (dx * 1e6) as u64));
-        let p =
-            ebweld::study::run_point(&gpu, &t, "narrow_cone_refined.toml", &[], &[], &out).unwrap();
-        println!(
-            "narrow cone (R = {:.1} dx), refined once along the joint, dx = {:.3} mm: \
-             penetration {:.3} mm, width {:.3} mm, {} particles, {:.1} s",
-            0.0006 / dx,
-            dx * 1e3,
-            p.weld.penetration_depth_m * 1e3,
-            p.weld.width_m * 1e3,
-            p.particles,
-            p.wall_s
-        );
-        depths.push(p.weld.penetration_depth_m);
-    }
-    let rel = (depths[0] / depths[1] - 1.0).abs();
-    println!(
-        "narrow cone refined along the joint: depths at dx and dx/2 differ by {:.1}%",
-        rel * 100.0
-    );
-    assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
+    rel
 }
 
 /// Why the narrow cone's coarse depth is short, measured: the coarse run is right about what it
