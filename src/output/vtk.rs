@@ -52,7 +52,7 @@ const CELLS: [Array; 3] = [
     array("offsets", "UInt32", 1, 4),
     array("types", "UInt8", 1, 1),
 ];
-const POINT_DATA: [Array; 8] = [
+const POINT_DATA: [Array; 9] = [
     array("temperature", "Float32", 1, 4),
     array("phase", "UInt8", 1, 1),
     array("velocity", "Float32", 3, 4),
@@ -61,6 +61,7 @@ const POINT_DATA: [Array; 8] = [
     array("peak_temperature", "Float32", 1, 4),
     array("liquid_fraction", "Float32", 1, 4),
     array("body", "UInt8", 1, 1),
+    array("refine", "UInt8", 1, 1),
 ];
 
 /// Writes the present particles of `s` to `path`; `t_boil` per material decides what is gas.
@@ -139,6 +140,10 @@ pub fn write(path: &Path, s: &Snapshot, t_boil: &[f64], time: f64) -> Result<()>
                 "body" => {
                     let b: Vec<u8> = idx.iter().map(|&i| s.body(i) as u8).collect();
                     w.write_all(&b)?
+                }
+                "refine" => {
+                    let l: Vec<u8> = idx.iter().map(|&i| s.level(i) as u8).collect();
+                    w.write_all(&l)?
                 }
                 other => unreachable!("no writer for VTK array {other}"),
             }

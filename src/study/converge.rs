@@ -278,6 +278,7 @@ pub fn spacings(dx: f64, ratio: f64, levels: usize) -> Vec<f64> {
     (0..levels).map(|k| dx / ratio.powi(k as i32)).collect()
 }
 
+/// `spot_radius`: the beam's, times numerics.dx over the spacing under the beam (m).
 fn level_of(p: &Point, spot_radius: Option<f64>) -> Level {
     let w = &p.weld;
     let mut answers = BTreeMap::new();
@@ -362,9 +363,12 @@ pub fn converge(
             p.weld.penetration_depth_m * 1e3,
             p.wall_s
         ));
-        study
-            .levels
-            .push(level_of(&p, base.beam().map(|b| b.spot_radius)));
+        // The radius in the spacings under the beam: refined bodies along the joint halve them.
+        let spacings_per_dx = base.dx() / base.beam_dx();
+        study.levels.push(level_of(
+            &p,
+            base.beam().map(|b| b.spot_radius * spacings_per_dx),
+        ));
         study.analyse();
         study.write(out)?;
         // With a target error (and not a shard), stop at the first level that meets it.

@@ -134,6 +134,7 @@ print(json.dumps({
         "peak_temperature",
         "liquid_fraction",
         "body",
+        "refine",
     ] {
         assert!(
             v["fields"].as_array().unwrap().iter().any(|x| x == f),
