@@ -328,6 +328,48 @@ pub fn dam_break_dx_for(n: u64) -> crate::Result<f64> {
     Ok((hi * scale).round() / scale)
 }
 
+/// A liquid block with the same mix at every size, for the flow step's scaling: about `n` water
+/// particles filling a box periodic on all three axes, no walls, no gravity, no surface, the
+/// whole block moving at 1 m/s along x (so the lists rebuild as it travels). Every particle
+/// moves and has a full kernel, whatever n; the dam break's mix changes with its spacing.
+pub fn flow_block_case(n: u64) -> String {
+    use crate::validation::materials::WATER;
+    let side = (n as f64).cbrt().round().max(4.0);
+    let dx = 0.01;
+    let len = side * dx;
+    format!(
+        r#"
+title = "periodic liquid block, {side} particles a side"
+[domain]
+min = [0.0, 0.0, 0.0]
+max = [{len}, {len}, {len}]
+periodic = ["x", "y", "z"]
+
+{WATER}
+
+[[body]]
+name = "water"
+min = [0.0, 0.0, 0.0]
+max = [{len}, {len}, {len}]
+material = "water"
+initial_temperature = 300.0
+velocity = [1.0, 0.0, 0.0]
+
+[physics]
+conduction = false
+flow = true
+gravity = false
+
+[numerics]
+dx = {dx}
+end_time = 10.0
+
+[flow]
+expected_velocity = 1.0
+"#
+    )
+}
+
 /// The full predictor-corrector flow step on the 3D dam break at spacing dx, timed over
 /// `steps` steps after a warm-up; with the kernel table where the adapter has timestamps.
 pub fn flow_step(
@@ -337,15 +379,55 @@ pub fn flow_step(
     report: &mut Report,
     progress: &dyn Fn(&str),
 ) -> crate::Result<String> {
-    let c = crate::case::from_str(
-        &crate::validation::dambreak3d::case_text(dx, 10.0),
-        "dam break 3D",
-    )?;
+    let text = crate::validation::dambreak3d::case_text(dx, 10.0);
+    let label = format!("dam break dx = {dx} m");
+    flow_step_of(
+        gpu,
+        &text,
+        "flow step (3D dam break)",
+        &label,
+        steps,
+        report,
+        progress,
+    )
+}
+
+/// The flow step on the periodic liquid block of about `n` particles ([`flow_block_case`]).
+pub fn flow_step_block(
+    gpu: &Gpu,
+    n: u64,
+    steps: u64,
+    report: &mut Report,
+    progress: &dyn Fn(&str),
+) -> crate::Result<String> {
+    let text = flow_block_case(n);
+    let label = format!("periodic block of {n} particles");
+    flow_step_of(
+        gpu,
+        &text,
+        "flow step (periodic block)",
+        &label,
+        steps,
+        report,
+        progress,
+    )
+}
+
+/// Times `steps` flow steps of the case `text` after a warm-up, as the report's row `what`.
+#[allow(clippy::too_many_arguments)]
+fn flow_step_of(
+    gpu: &Gpu,
+    text: &str,
+    what: &str,
+    label: &str,
+    steps: u64,
+    report: &mut Report,
+    progress: &dyn Fn(&str),
+) -> crate::Result<String> {
+    let c = crate::case::from_str(text, what)?;
     let mut sim = crate::sim::Simulation::new(gpu, c)?;
     let n = sim.particles() as u64;
-    progress(&format!(
-        "flow step, 3D dam break, dx = {dx} m, {n} particles"
-    ));
+    progress(&format!("{what}, {label}, {n} particles"));
     sim.flow_steps_exactly(gpu, 3, None)?;
     let timer = crate::gpu::Timer::new(gpu, true);
     let (t0, s0) = (sim.counters.time, sim.counters.flow_steps);
@@ -357,15 +439,10 @@ pub fn flow_step(
     // Pairs the two force passes visit: the moving particles' list entries.
     let per_particle = sim.nb.list.entries as f64 / n as f64;
     let pairs = (2.0 * mobile as f64 * per_particle) as u64 * done;
-    report.push(
-        "flow step (3D dam break)",
-        n,
-        pairs / done.max(1),
-        wall / done as f64,
-    );
+    report.push(what, n, pairs / done.max(1), wall / done as f64);
     if let Some(r) = report.rows.last_mut() {
         r.note = Some(format!(
-            "dx = {dx} m: {:.3e} particle-steps/s, {:.3e} simulated s per wall s, \
+            "{label}: {:.3e} particle-steps/s, {:.3e} simulated s per wall s, \
              {:.3e} interactions/s, {} moving particles, {} rebuilds in {} steps",
             n as f64 * done as f64 / wall,
             (sim.counters.time - t0) / wall,
@@ -377,7 +454,7 @@ pub fn flow_step(
     }
     Ok(if timer.enabled() {
         format!(
-            "time per kernel, dam break dx = {dx} m, {done} steps:\n{}",
+            "time per kernel, {label}, {done} steps:\n{}",
             timer.profile().table()
         )
     } else {

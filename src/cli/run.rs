@@ -155,6 +155,12 @@ pub fn bench(
             let dx = ebweld::bench::dam_break_dx_for(n)?;
             kernel_tables += &ebweld::bench::flow_step(&gpu, dx, big, &mut report, &progress)?;
         }
+        // The flow step's scaling on a case whose mix does not change with its size: the
+        // periodic liquid block at every size.
+        for &n in &sizes {
+            let k = if n > 2_000_000 { big } else { steps };
+            kernel_tables += &ebweld::bench::flow_step_block(&gpu, n, k, &mut report, &progress)?;
+        }
     }
     if report.rows.len() > first {
         let rest = ebweld::bench::Report {
