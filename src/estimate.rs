@@ -54,13 +54,11 @@ pub fn picture_bytes(case: &Case) -> u64 {
     case.particles() * 16 + w * (w * 3 / 4) * 32
 }
 
-/// The most particles an adapter with these limits takes: every per-particle array is bound
-/// whole (the neighbour list and the per-pair arrays are paged, neighbours/list.rs).
+/// The most particles an adapter with these limits takes: the widest per-particle arrays are
+/// bound in two ranges of one buffer (gpu::paging), the others whole; the neighbour list and
+/// the per-pair arrays are paged (neighbours/list.rs).
 pub fn most_particles(limits: &wgpu::Limits) -> u64 {
-    limits
-        .max_storage_buffer_binding_size
-        .min(limits.max_buffer_size)
-        / crate::sizes::widest_per_particle()
+    crate::gpu::paging::capacity_bytes(limits) / crate::sizes::widest_per_particle()
 }
 
 /// Refuses a case whose per-particle arrays pass what the adapter binds or holds in one buffer,
@@ -69,21 +67,19 @@ pub fn most_particles(limits: &wgpu::Limits) -> u64 {
 pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     let n = case.particles();
     let mib = |b: u64| b as f64 / (1u64 << 20) as f64;
-    // Every per-particle array is bound whole; the neighbour list and the per-pair arrays
-    // are paged (neighbours/list.rs) and have no such bound.
+    // The widest per-particle arrays are bound in two ranges (gpu::paging); the neighbour
+    // list and the per-pair arrays are paged (neighbours/list.rs) and have no such bound.
     let widest = crate::sizes::widest_per_particle();
     let bytes = n * widest;
-    let (limit, name) = if limits.max_storage_buffer_binding_size <= limits.max_buffer_size {
-        (
-            limits.max_storage_buffer_binding_size,
-            "max_storage_buffer_binding_size",
-        )
+    let limit = crate::gpu::paging::capacity_bytes(limits);
+    let name = if 2 * limits.max_storage_buffer_binding_size <= limits.max_buffer_size {
+        "max_storage_buffer_binding_size, two ranges of it"
     } else {
-        (limits.max_buffer_size, "max_buffer_size")
+        "max_buffer_size"
     };
     if bytes > limit {
         return Err(crate::Error::Gpu(format!(
-            "{n} particles need per-particle arrays of {:.1} MiB ({widest} B a particle) bound whole; this adapter binds {:.1} MiB ({name}): at most {} particles. A coarser numerics.dx, a smaller domain or an adapter with larger bindings",
+            "{n} particles need per-particle arrays of {:.1} MiB ({widest} B a particle) bound in two ranges; this adapter binds {:.1} MiB ({name}): at most {} particles. A coarser numerics.dx, a smaller domain or an adapter with larger bindings",
             mib(bytes),
             mib(limit),
             most_particles(limits)
@@ -101,15 +97,19 @@ mod tests {
             crate::case::load(&root.join("cases/iron_nogap_ci.toml").to_string_lossy()).unwrap();
         let mut limits = wgpu::Limits::default();
         assert!(super::check_fits(&c, &limits).is_ok());
-        // Exactly what the widest per-particle array needs passes; a word less is refused.
+        // The widest per-particle array in two bound ranges (gpu::paging), each a multiple of
+        // the offset alignment: the binding that holds half of it passes, one alignment less
+        // is refused.
         let need = c.particles() * crate::sizes::widest_per_particle();
-        limits.max_storage_buffer_binding_size = need;
+        let align = u64::from(limits.min_storage_buffer_offset_alignment);
+        let half = need.div_ceil(2).div_ceil(align) * align;
+        limits.max_storage_buffer_binding_size = half;
         assert!(super::check_fits(&c, &limits).is_ok());
-        limits.max_storage_buffer_binding_size = need - 4;
+        limits.max_storage_buffer_binding_size = half - align;
         let e = super::check_fits(&c, &limits).unwrap_err();
         println!("{e}");
         assert_eq!(e.exit_code(), 4);
-        let most = format!("at most {} particles", (need - 4) / 16);
+        let most = format!("at most {} particles", 2 * (half - align) / 16);
         assert!(e.to_string().contains("max_storage_buffer_binding_size"));
         assert!(e.to_string().contains(&most), "{e}");
     }

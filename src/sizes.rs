@@ -209,8 +209,8 @@ pub fn total_bytes(n: u64, entries: u64, cells: u64, flow: bool, melt: bool) -> 
         + CELL_START.bytes_for(cells)
 }
 
-/// Widest per-particle array (bytes a particle): each is bound whole, so this is what one
-/// binding limits the particle count by.
+/// Widest per-particle array (bytes a particle): the widest are bound in two ranges
+/// (gpu::paging), so this is what twice one binding limits the particle count by.
 pub fn widest_per_particle() -> u64 {
     PER_PARTICLE.iter().map(|a| a.bytes).max().unwrap_or(0)
 }

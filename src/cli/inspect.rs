@@ -243,7 +243,7 @@ fn print_memory(c: &case::Case) -> Result<(), Error> {
             .max_storage_buffer_binding_size
             .min(limits.max_buffer_size);
         println!(
-            "  fits {}: it binds {:.1} MiB in one array, so up to {} particles (the neighbour list is paged)",
+            "  fits {}: it binds {:.1} MiB in one array, two ranges of it a per-particle array, so up to {} particles (the neighbour list is paged)",
             a.name,
             mib(bind),
             estimate::most_particles(&limits)

@@ -280,6 +280,12 @@ impl Gpu {
         )
     }
 
+    /// Where a paged per-particle array's second bound range starts (bytes): the most one
+    /// binding holds, down to a multiple of the storage offset alignment (gpu::paging).
+    pub fn page_split(&self) -> u64 {
+        super::paging::split_bytes(&self.limits)
+    }
+
     /// The buffer limits in force, for reports: "binding 128.0 MiB, buffer 256.0 MiB" (and
     /// "lowered by EBWELD_LIMITS" where they were).
     pub fn describe_limits(&self) -> String {

@@ -13,11 +13,20 @@ struct BindingSlot {
     binding: u32,
 }
 
-/// A compute pipeline with the names of its bindings.
-pub struct Kernel {
-    pub name: String,
+/// One compiled form of a stage: its pipeline and the bindings it uses.
+struct Variant {
     pipeline: wgpu::ComputePipeline,
     slots: Vec<BindingSlot>,
+}
+
+/// A compute pipeline with the names of its bindings. A stage that indexes per-particle arrays
+/// has a second form, compiled the first time a binding needs it: the arrays in two ranges
+/// (gpu::paging); every run whose arrays fit one binding keeps the plain form.
+pub struct Kernel {
+    pub name: String,
+    plain: Variant,
+    paged: std::cell::OnceCell<Variant>,
+    constants: Vec<(String, f64)>,
     pub workgroup_size: u32,
 }
 
@@ -34,10 +43,16 @@ impl<'a> From<&'a wgpu::Buffer> for Res<'a> {
     }
 }
 
-/// Parses a composed stage and returns the module, or the parse/validation error as text.
+/// Parses a composed stage (its paged form: gpu::paging) and returns the module, or the
+/// parse/validation error as text.
 pub fn parse_and_validate(stage: &str) -> Result<wgpu::naga::Module, String> {
+    validate_source(stage, &shaders::compose(stage))
+}
+
+/// The same for composed source `src` of `stage`.
+pub fn validate_source(stage: &str, src: &str) -> Result<wgpu::naga::Module, String> {
     use wgpu::naga;
-    let src = shaders::compose(stage);
+    let src = src.to_owned();
     let module = naga::front::wgsl::parse_str(&src).map_err(|e| e.emit_to_string(&src))?;
     let mut v = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
@@ -46,6 +61,28 @@ pub fn parse_and_validate(stage: &str) -> Result<wgpu::naga::Module, String> {
     v.validate(&module)
         .map_err(|e| format!("{stage}: {}", e.emit_to_string(&src)))?;
     Ok(module)
+}
+
+/// A compute pipeline for `src` (composed `stage`) with its `override` constants.
+fn compile(gpu: &Gpu, stage: &str, src: &str, constants: &[(&str, f64)]) -> wgpu::ComputePipeline {
+    let sm = gpu
+        .device
+        .create_shader_module(wgpu::ShaderModuleDescriptor {
+            label: Some(stage),
+            source: wgpu::ShaderSource::Wgsl(src.into()),
+        });
+    gpu.device
+        .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(stage),
+            layout: None,
+            module: &sm,
+            entry_point: Some("main"),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants,
+                zero_initialize_workgroup_memory: false,
+            },
+            cache: None,
+        })
 }
 
 /// The resource globals the entry point `main` uses, directly or through the functions it
@@ -114,53 +151,84 @@ impl Kernel {
     /// Compiles `stage` (a file under `shaders/`) with entry point `main`; `constants` set its
     /// `override` declarations.
     pub fn new(gpu: &Gpu, stage: &str, constants: &[(&str, f64)]) -> Kernel {
-        let module = parse_and_validate(stage).unwrap_or_else(|e| panic!("shader {stage}: {e}"));
+        let src = shaders::compose_plain(stage);
+        let module = validate_source(stage, &src).unwrap_or_else(|e| panic!("shader {stage}: {e}"));
         let ep = module
             .entry_points
             .iter()
             .find(|e| e.name == "main")
             .unwrap_or_else(|| panic!("shader {stage} has no entry point main"));
         let workgroup_size = ep.workgroup_size.iter().product();
-        let slots = used_slots(&module);
-        let src = shaders::compose(stage);
-        let sm = gpu
-            .device
-            .create_shader_module(wgpu::ShaderModuleDescriptor {
-                label: Some(stage),
-                source: wgpu::ShaderSource::Wgsl(src.into()),
-            });
-        let pipeline = gpu
-            .device
-            .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
-                label: Some(stage),
-                layout: None,
-                module: &sm,
-                entry_point: Some("main"),
-                compilation_options: wgpu::PipelineCompilationOptions {
-                    constants,
-                    zero_initialize_workgroup_memory: false,
-                },
-                cache: None,
-            });
+        let plain = Variant {
+            pipeline: compile(gpu, stage, &src, constants),
+            slots: used_slots(&module),
+        };
         Kernel {
             name: stage.to_owned(),
-            pipeline,
-            slots,
+            plain,
+            paged: std::cell::OnceCell::new(),
+            constants: constants
+                .iter()
+                .map(|(k, v)| ((*k).to_owned(), *v))
+                .collect(),
             workgroup_size,
         }
     }
 
+    /// The paged form (gpu::paging), compiled on first use.
+    fn paged(&self, gpu: &Gpu) -> &Variant {
+        self.paged.get_or_init(|| {
+            let src = shaders::compose(&self.name);
+            let module = validate_source(&self.name, &src)
+                .unwrap_or_else(|e| panic!("shader {}: {e}", self.name));
+            let mut constants: Vec<(&str, f64)> = self
+                .constants
+                .iter()
+                .map(|(k, v)| (k.as_str(), *v))
+                .collect();
+            constants.push(("PAGE_SPLIT", gpu.page_split() as f64));
+            Variant {
+                pipeline: compile(gpu, &self.name, &src, &constants),
+                slots: used_slots(&module),
+            }
+        })
+    }
+
     /// Bind groups for every group the shader uses, from a pool of (name, resource) pairs:
     /// each binding the shader uses takes the resource of its name; others in the pool are
-    /// ignored. A binding with no resource in the pool is a programming error.
+    /// ignored. A binding with no resource in the pool is a programming error. Where a paged
+    /// array's buffer passes one binding, the paged form binds it in two ranges.
     pub fn bind(&self, gpu: &Gpu, resources: &[(&str, Res)]) -> Bindings {
-        let mut groups: BTreeMap<u32, Vec<wgpu::BindGroupEntry>> = BTreeMap::new();
-        for s in &self.slots {
-            let res = resources
+        let find = |name: &str| {
+            resources
                 .iter()
-                .find(|(n, _)| *n == s.name)
-                .unwrap_or_else(|| panic!("kernel {}: binding {:?} not given", self.name, s.name))
-                .1;
+                .find(|(n, _)| *n == name)
+                .unwrap_or_else(|| panic!("kernel {}: binding {name:?} not given", self.name))
+                .1
+        };
+        let split = gpu.page_split();
+        let too_big = |name: &str| {
+            super::paging::PAGED.contains(&name)
+                && matches!(find(name), Res::Buf(b) if b.size() > split)
+        };
+        let paged = self.plain.slots.iter().any(|s| too_big(&s.name));
+        let variant = if paged { self.paged(gpu) } else { &self.plain };
+        let mut groups: BTreeMap<u32, Vec<wgpu::BindGroupEntry>> = BTreeMap::new();
+        for s in &variant.slots {
+            // A paged array's two ranges come from the one buffer the pool names.
+            let res = if let Some(base) = super::paging::base_of_hi(&s.name) {
+                match find(base) {
+                    Res::Buf(b) if b.size() > split => Res::Range(b, split, b.size() - split),
+                    // Never read: the whole array lies under the split.
+                    Res::Buf(b) => Res::Range(b, 0, b.size().min(16)),
+                    Res::Range(..) => panic!("kernel {}: paged {base} given as a range", self.name),
+                }
+            } else {
+                match find(&s.name) {
+                    Res::Buf(b) if paged && too_big(&s.name) => Res::Range(b, 0, split),
+                    r => r,
+                }
+            };
             let resource = match res {
                 Res::Buf(b) => b.as_entire_binding(),
                 Res::Range(b, offset, size) => wgpu::BindingResource::Buffer(wgpu::BufferBinding {
@@ -180,7 +248,7 @@ impl Kernel {
         let groups = groups
             .into_iter()
             .map(|(g, entries)| {
-                let layout = self.pipeline.get_bind_group_layout(g);
+                let layout = variant.pipeline.get_bind_group_layout(g);
                 let bg = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
                     label: Some(&self.name),
                     layout: &layout,
@@ -189,11 +257,10 @@ impl Kernel {
                 (g, bg)
             })
             .collect();
-        Bindings { groups }
-    }
-
-    pub(super) fn pipeline(&self) -> &wgpu::ComputePipeline {
-        &self.pipeline
+        Bindings {
+            groups,
+            pipeline: variant.pipeline.clone(),
+        }
     }
 
     /// Workgroup counts to cover `items` threads.
@@ -209,4 +276,6 @@ impl Kernel {
 /// The bind groups of one kernel invocation.
 pub struct Bindings {
     pub(super) groups: Vec<(u32, wgpu::BindGroup)>,
+    /// the kernel's form these groups were made for
+    pub(super) pipeline: wgpu::ComputePipeline,
 }

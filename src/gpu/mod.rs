@@ -5,6 +5,7 @@ pub mod context;
 pub mod dispatch;
 pub mod kernel;
 pub mod layout;
+pub mod paging;
 pub mod recorder;
 pub mod scan;
 pub mod shaders;

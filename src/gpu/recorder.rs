@@ -175,7 +175,7 @@ impl<'g> Recorder<'g> {
                 label: Some(self.stage.unwrap_or(&kernel.name)),
                 timestamp_writes,
             });
-        pass.set_pipeline(kernel.pipeline());
+        pass.set_pipeline(&bindings.pipeline);
         for (g, bg) in &bindings.groups {
             pass.set_bind_group(*g, bg, &[]);
         }

@@ -4,7 +4,7 @@
 //! once, in the order written (shared files may import others). The composer also prepends the
 //! constants that Rust and WGSL must agree on (dispatch sizes here, flags and modes from
 //! `shared_constants`) and the structs declared with `shared_struct!`, so they are written only
-//! in Rust.
+//! in Rust. Last, the per-particle arrays are split into two bound ranges (`paging`).
 
 use super::dispatch::{REDUCE_SPAN, REDUCE_WORKGROUP_SIZE, WORKGROUP_SIZE};
 
@@ -16,8 +16,14 @@ fn source(name: &str) -> Option<&'static str> {
     SOURCES.iter().find(|(n, _)| *n == name).map(|(_, s)| *s)
 }
 
-/// The full WGSL text of a stage, with its imports resolved.
+/// The full WGSL text of a stage, with its imports resolved and its per-particle arrays in two
+/// bound ranges (`paging`; a stage without such arrays is its plain form).
 pub fn compose(stage: &str) -> String {
+    super::paging::split(&compose_plain(stage))
+}
+
+/// The full WGSL text of a stage, with its imports resolved, every array bound whole.
+pub fn compose_plain(stage: &str) -> String {
     let mut out = format!(
         "// composed by ebweld from shaders/{stage}.wgsl\nconst WG: u32 = {WORKGROUP_SIZE}u;\nconst RWG: u32 = {REDUCE_WORKGROUP_SIZE}u;\nconst RSPAN: u32 = {REDUCE_SPAN}u;\n"
     );
@@ -54,13 +60,16 @@ pub fn stages() -> impl Iterator<Item = &'static str> {
 
 #[cfg(test)]
 mod tests {
-    /// Every stage composes, parses and validates (naga), without a device.
+    /// Every stage composes, parses and validates (naga), without a device: its plain form
+    /// and its paged one (gpu::paging).
     #[test]
     fn every_shader_validates() {
         let mut n = 0;
         for stage in super::stages() {
-            if let Err(e) = super::super::kernel::parse_and_validate(stage) {
-                panic!("{stage}: {e}");
+            for src in [super::compose_plain(stage), super::compose(stage)] {
+                if let Err(e) = super::super::kernel::validate_source(stage, &src) {
+                    panic!("{stage}: {e}");
+                }
             }
             n += 1;
         }

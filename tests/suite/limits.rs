@@ -16,11 +16,16 @@ fn root() -> PathBuf {
 
 /// The gap CI case, coarse (624 particles) and short: the melt flows by t = 0.05 s.
 fn run(gpu: &Gpu, out: &Path) -> serde_json::Value {
+    run_at(gpu, out, 0.0005, 0.1)
+}
+
+/// The gap CI case at spacing `dx` to `end` (s), its outputs every half of it.
+fn run_at(gpu: &Gpu, out: &Path, dx: f64, end: f64) -> serde_json::Value {
     let mut text = std::fs::read_to_string(root().join("cases/iron_gap_ci.toml")).unwrap();
     for (k, v) in [
-        ("numerics.dx", 0.0005),
-        ("numerics.end_time", 0.1),
-        ("output.interval", 0.05),
+        ("numerics.dx", dx),
+        ("numerics.end_time", end),
+        ("output.interval", 0.5 * end),
         ("output.image_width", 320.0),
     ] {
         text = ebweld::study::keys::set(&text, k, v).unwrap();
@@ -111,4 +116,48 @@ fn lowered_limits_page_the_lists_and_give_the_same_weld() {
         "answers differ with the wall pressure over the whole list"
     );
     println!("the wall pressure over the whole list: summary.json equal");
+}
+
+/// The gap CI case at dx = 0.3 mm (2,680 particles) on 32 KiB bindings: its 16-byte arrays
+/// (42,880 B) pass one binding, so each is bound in two ranges of its buffer (gpu::paging);
+/// the weld and its pictures are the same as on the adapter's own limits.
+#[test]
+fn per_particle_arrays_in_two_ranges_give_the_same_weld() {
+    let own = common::gpu();
+    let small = Gpu::open_with_limits(None, Some(LOWERED)).unwrap();
+    println!("lowered: {}", small.describe_limits());
+    let out = root().join("target/test-out/limits_paged");
+    let a = run_at(&own, &out.join("own"), 0.0003, 0.06);
+    let b = run_at(&small, &out.join("lowered"), 0.0003, 0.06);
+    let pos = small
+        .storage_bytes()
+        .into_iter()
+        .find(|(l, _)| l == "pos")
+        .expect("a pos buffer");
+    println!(
+        "pos: {} B against a split at {} B",
+        pos.1,
+        small.page_split()
+    );
+    assert!(
+        pos.1 > small.page_split(),
+        "pos fits one binding: nothing was split"
+    );
+    assert_eq!(a, b, "answers differ with the arrays in two ranges");
+    let mut pictures = 0;
+    for e in std::fs::read_dir(out.join("own")).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "png") {
+            let q = out.join("lowered").join(p.file_name().unwrap());
+            let same = std::fs::read(&p).unwrap() == std::fs::read(&q).unwrap();
+            assert!(same, "{} differs", p.display());
+            pictures += 1;
+        }
+    }
+    println!("summary.json equal; {pictures} pictures equal byte for byte");
+    assert!(pictures >= 6);
+    assert!(
+        a["flow"]["steps"].as_u64().unwrap() > 100,
+        "the melt did not flow"
+    );
 }
