@@ -156,10 +156,11 @@ pub fn bench(
             kernel_tables += &ebweld::bench::flow_step(&gpu, dx, big, &mut report, &progress)?;
         }
         // The flow step's scaling on a case whose mix does not change with its size: the
-        // periodic liquid block at every size.
+        // periodic liquid block at every size, each over as many steps, so that each counts
+        // the same list rebuilds (its steps are the same at every size).
         for &n in &sizes {
-            let k = if n > 2_000_000 { big } else { steps };
-            kernel_tables += &ebweld::bench::flow_step_block(&gpu, n, k, &mut report, &progress)?;
+            kernel_tables +=
+                &ebweld::bench::flow_step_block(&gpu, n, steps, &mut report, &progress)?;
         }
     }
     if report.rows.len() > first {
