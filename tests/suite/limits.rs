@@ -47,6 +47,22 @@ fn run_at(gpu: &Gpu, out: &Path, dx: f64, end: f64) -> serde_json::Value {
     v
 }
 
+/// Every picture of run `a` equal byte for byte to run `b`'s, and there are all of them.
+fn same_pictures(a: &Path, b: &Path) {
+    let mut pictures = 0;
+    for e in std::fs::read_dir(a).unwrap() {
+        let p = e.unwrap().path();
+        if p.extension().is_some_and(|x| x == "png") {
+            let q = b.join(p.file_name().unwrap());
+            let same = std::fs::read(&p).unwrap() == std::fs::read(&q).unwrap();
+            assert!(same, "{} differs", p.display());
+            pictures += 1;
+        }
+    }
+    println!("summary.json equal; {pictures} pictures equal byte for byte");
+    assert!(pictures >= 6);
+}
+
 #[test]
 fn lowered_limits_page_the_lists_and_give_the_same_weld() {
     let own = common::gpu();
@@ -93,18 +109,7 @@ fn lowered_limits_page_the_lists_and_give_the_same_weld() {
         "the melt did not flow"
     );
     assert_eq!(a, b, "answers differ with the lowered limits");
-    let mut pictures = 0;
-    for e in std::fs::read_dir(out.join("own")).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "png") {
-            let q = out.join("lowered").join(p.file_name().unwrap());
-            let same = std::fs::read(&p).unwrap() == std::fs::read(&q).unwrap();
-            assert!(same, "{} differs", p.display());
-            pictures += 1;
-        }
-    }
-    println!("summary.json equal; {pictures} pictures equal byte for byte");
-    assert!(pictures >= 6);
+    same_pictures(&out.join("own"), &out.join("lowered"));
 
     // The wall pressure over the whole neighbour list (the path where the wall list would not
     // fit one binding) gives the same weld to the bit.
@@ -144,18 +149,7 @@ fn per_particle_arrays_in_two_ranges_give_the_same_weld() {
         "pos fits one binding: nothing was split"
     );
     assert_eq!(a, b, "answers differ with the arrays in two ranges");
-    let mut pictures = 0;
-    for e in std::fs::read_dir(out.join("own")).unwrap() {
-        let p = e.unwrap().path();
-        if p.extension().is_some_and(|x| x == "png") {
-            let q = out.join("lowered").join(p.file_name().unwrap());
-            let same = std::fs::read(&p).unwrap() == std::fs::read(&q).unwrap();
-            assert!(same, "{} differs", p.display());
-            pictures += 1;
-        }
-    }
-    println!("summary.json equal; {pictures} pictures equal byte for byte");
-    assert!(pictures >= 6);
+    same_pictures(&out.join("own"), &out.join("lowered"));
     assert!(
         a["flow"]["steps"].as_u64().unwrap() > 100,
         "the melt did not flow"
