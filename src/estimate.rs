@@ -72,7 +72,7 @@ pub fn check_fits(case: &Case, limits: &wgpu::Limits) -> crate::Result<()> {
     let widest = crate::sizes::widest_per_particle();
     let bytes = n * widest;
     let limit = crate::gpu::paging::capacity_bytes(limits);
-    let name = if 2 * limits.max_storage_buffer_binding_size <= limits.max_buffer_size {
+    let name = if 2 * crate::gpu::paging::split_bytes(limits) <= limits.max_buffer_size {
         "max_storage_buffer_binding_size, two ranges of it"
     } else {
         "max_buffer_size"

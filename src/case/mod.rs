@@ -12,7 +12,7 @@ mod validate_domain;
 mod validate_material;
 
 pub use material::Material;
-pub use resolved::{cone_under_resolved, RESOLVED_CONE_SPACINGS};
+pub use resolved::{cone_under_resolved, level_scale, RESOLVED_CONE_SPACINGS};
 pub use spec::CaseFile;
 pub use validate::{Body, Case};
 

@@ -5,6 +5,11 @@ use super::material::Material;
 use super::spec::{self, CaseFile};
 use serde::Serialize;
 
+/// The share of numerics.dx and h a refinement level keeps: 1 / 2^level.
+pub fn level_scale(level: u32) -> f64 {
+    1.0 / f64::from(1u32 << level)
+}
+
 /// A body resolved: material by index, lattice counts and spacing fixed.
 #[derive(Debug, Clone, Serialize)]
 pub struct Body {
@@ -101,7 +106,7 @@ impl Case {
     /// The finest nominal spacing of any body (m): dx / 2^(deepest level).
     pub fn finest_dx(&self) -> f64 {
         let level = self.bodies.iter().map(|b| b.level).max().unwrap_or(0);
-        self.dx() / f64::from(1u32 << level)
+        self.dx() * level_scale(level)
     }
     pub fn particles(&self) -> u64 {
         self.bodies.iter().map(Body::particles).sum()
@@ -148,7 +153,7 @@ impl Case {
             .filter(|body| body.min[1] <= y && y <= body.max[1])
             .map(|body| body.level)
             .max()
-            .map_or(self.dx(), |level| self.dx() / f64::from(1u32 << level))
+            .map_or(self.dx(), |level| self.dx() * level_scale(level))
     }
     /// A warning when the cone is too narrow for its spacing to resolve the penetration depth
     /// (under [`RESOLVED_CONE_SPACINGS`]), with what to do; None otherwise.

@@ -249,7 +249,7 @@ fn resolve_bodies(
             );
         }
         let level = b.refine.min(spec::MAX_REFINE);
-        let body_dx = n.dx / f64::from(1u32 << level);
+        let body_dx = n.dx * super::resolved::level_scale(level);
         let (counts, spacing) = lattice(c, &key, b, body_dx, dx_ok);
         if b.shape == spec::Shape::Ellipsoid && b.fixed_temperature.is_some() {
             // The fixed-temperature face correction (heat_geometry.wgsl) knows boxes only.

@@ -199,7 +199,7 @@ fn print_bodies(c: &case::Case) {
             b.initial_temperature,
             extra
         );
-        let nominal = c.dx() / f64::from(1u32 << b.level);
+        let nominal = c.dx() * case::level_scale(b.level);
         let dev = b
             .spacing
             .iter()

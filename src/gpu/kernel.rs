@@ -52,14 +52,13 @@ pub fn parse_and_validate(stage: &str) -> Result<wgpu::naga::Module, String> {
 /// The same for composed source `src` of `stage`.
 pub fn validate_source(stage: &str, src: &str) -> Result<wgpu::naga::Module, String> {
     use wgpu::naga;
-    let src = src.to_owned();
-    let module = naga::front::wgsl::parse_str(&src).map_err(|e| e.emit_to_string(&src))?;
+    let module = naga::front::wgsl::parse_str(src).map_err(|e| e.emit_to_string(src))?;
     let mut v = naga::valid::Validator::new(
         naga::valid::ValidationFlags::all(),
         naga::valid::Capabilities::empty(),
     );
     v.validate(&module)
-        .map_err(|e| format!("{stage}: {}", e.emit_to_string(&src)))?;
+        .map_err(|e| format!("{stage}: {}", e.emit_to_string(src)))?;
     Ok(module)
 }
 

@@ -44,11 +44,6 @@ pub fn capacity_bytes(limits: &wgpu::Limits) -> u64 {
 /// The binding number of `X_hi`: the same group, this far past `X`'s own.
 pub const HI_BINDING_OFFSET: u32 = 100;
 
-/// The name of an array's second range.
-pub fn hi_name(name: &str) -> String {
-    format!("{name}_hi")
-}
-
 /// Whether `name` is the second range of a paged array, and of which.
 pub fn base_of_hi(name: &str) -> Option<&'static str> {
     let base = name.strip_suffix("_hi")?;

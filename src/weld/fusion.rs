@@ -70,7 +70,7 @@ impl<'a> FusionField<'a> {
         };
         let reading = case.spec.weld.reading;
         let h_scale = (0..s.len())
-            .map(|i| 1.0 / f64::from(1u32 << s.level(i)))
+            .map(|i| crate::case::level_scale(s.level(i)))
             .collect();
         FusionField {
             s,
