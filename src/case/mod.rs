@@ -2,6 +2,7 @@
 
 pub mod locate;
 pub mod material;
+mod refine_band;
 mod resolved;
 pub mod spec;
 mod spec_flow;

@@ -95,6 +95,14 @@ pub fn cone_under_resolved(spacings: f64) -> bool {
     spacings < RESOLVED_CONE_SPACINGS * (1.0 - 1e-6)
 }
 
+/// Levels of refinement below the present spacing that bring a cone of `spacings` spot radii
+/// per spacing to [`RESOLVED_CONE_SPACINGS`] (at least one; `beam.refine`).
+fn levels_to_resolve(spacings: f64) -> u32 {
+    (1..=spec::MAX_REFINE)
+        .find(|&l| !cone_under_resolved(spacings / level_scale(l)))
+        .unwrap_or(spec::MAX_REFINE)
+}
+
 impl Case {
     pub fn dx(&self) -> f64 {
         self.spec.numerics.dx
@@ -155,6 +163,10 @@ impl Case {
             .max()
             .map_or(self.dx(), |level| self.dx() * level_scale(level))
     }
+    /// The refinement level under the beam (see [`Case::beam_dx`]).
+    fn beam_level(&self) -> u32 {
+        (self.dx() / self.beam_dx()).log2().round() as u32
+    }
     /// A warning when the cone is too narrow for its spacing to resolve the penetration depth
     /// (under [`RESOLVED_CONE_SPACINGS`]), with what to do; None otherwise.
     pub fn narrow_cone_warning(&self) -> Option<String> {
@@ -165,9 +177,11 @@ impl Case {
                  the pool's tip is narrower than a particle and the penetration depth moves with \
                  numerics.dx (on 4 mm plates from dx to dx/2: 6.0% at 1.2 spacings, 5.9% at 1.6, \
                  4.5% at 2.0, 2.7% at 2.4); `ebweld converge` gives its error; \
-                 numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings \
-                 (or refine the bodies along the joint: [[body]] refine)",
-                self.dx() * r / RESOLVED_CONE_SPACINGS
+                 numerics.dx <= {:.3e} m brings the radius to {RESOLVED_CONE_SPACINGS} spacings, \
+                 and so does beam.refine = {} at this dx (the metal along the beam's path \
+                 refined)",
+                self.dx() * r / RESOLVED_CONE_SPACINGS,
+                (self.beam_level() + levels_to_resolve(r)).min(spec::MAX_REFINE)
             )
         })
     }

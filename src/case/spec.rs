@@ -220,6 +220,22 @@ pub struct Beam {
     /// what the beam does where the metal in its cone has evaporated
     #[serde(default = "default_void")]
     pub void: BeamVoid,
+    /// levels of refinement of the metal along the beam's path (0 to MAX_REFINE; conduction
+    /// only): each box body that the band |y - start.y| < refine_half_width crosses is cut
+    /// along its own lattice lines, and the part in the band refined (as `[[body]] refine`)
+    #[serde(default)]
+    pub refine: u32,
+    /// half the width of the refined band (m); default: two spot radii. Its edges move out to
+    /// the nearest lattice lines of each body.
+    #[serde(default)]
+    pub refine_half_width: Option<f64>,
+}
+
+impl Beam {
+    /// Half the width of the band `refine` refines (m).
+    pub fn refine_half_width(&self) -> f64 {
+        self.refine_half_width.unwrap_or(2.0 * self.spot_radius)
+    }
 }
 
 /// Where metal in the cone has evaporated, its share of the power goes to the metal left in the

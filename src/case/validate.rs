@@ -184,13 +184,47 @@ fn check_beam(c: &mut Checker, b: &spec::Beam, dx: f64) {
     }
 }
 
+/// `beam.refine`: the bodies with the band along the beam's path cut out and refined
+/// (refine_band.rs).
+fn refine_along_beam(c: &mut Checker, b: &spec::Beam, bodies: Vec<Body>) -> Vec<Body> {
+    if b.refine == 0 {
+        return bodies;
+    }
+    if b.refine > spec::MAX_REFINE {
+        c.fail(
+            "beam.refine",
+            format!("at most {} levels, got {}", spec::MAX_REFINE, b.refine),
+        );
+        return bodies;
+    }
+    let w = b.refine_half_width();
+    if !c.positive("beam.refine_half_width", w) {
+        return bodies;
+    }
+    let (bodies, cut) = super::refine_band::split_along_beam(bodies, b.start[1], w, b.refine);
+    if cut == 0 && !bodies.is_empty() {
+        c.fail(
+            "beam.refine",
+            format!(
+                "no box body of free metal crosses the band |y - {}| < {w} m along the beam's path",
+                b.start[1]
+            ),
+        );
+    }
+    bodies
+}
+
 /// Refined bodies (`refine`) are for conduction: the heat kernels take a pair's smoothing length
 /// as the mean of its two, but the melt's kernels, the gas and the planar kernel keep one.
 fn check_refinement(c: &mut Checker, spec: &CaseFile, bodies: &[Body]) {
-    let Some(i) = bodies.iter().position(|b| b.level > 0) else {
+    if !bodies.iter().any(|b| b.level > 0) {
         return;
+    }
+    // Name the key the file wrote: a body's own refine, else the beam's band.
+    let key = match spec.bodies.iter().position(|b| b.refine > 0) {
+        Some(i) => format!("body[{i}].refine"),
+        None => "beam.refine".to_owned(),
     };
-    let key = format!("body[{i}].refine");
     if spec.physics.flow {
         c.fail(
             &key,
@@ -414,7 +448,10 @@ pub fn resolve(spec: CaseFile, text: &str, file: &str) -> Result<Case> {
     if let Some(b) = &spec.beam {
         check_beam(&mut c, b, n.dx);
     }
-    let bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
+    let mut bodies = resolve_bodies(&mut c, &spec, &mut materials, finite && domain_ok, finite);
+    if let Some(b) = &spec.beam {
+        bodies = refine_along_beam(&mut c, b, bodies);
+    }
     check_overlaps_and_probes(&mut c, &spec, &bodies, domain_ok);
     check_dimensions(&mut c, &spec, periodic, domain_ok && n.dx.is_finite());
     check_refinement(&mut c, &spec, &bodies);

@@ -126,6 +126,15 @@ pub fn check(path: &str, set: &[String]) -> Result<(), Error> {
             b.depth * 1e3,
             b.void.name()
         );
+        if b.refine > 0 {
+            println!(
+                "  beam.refine = {}: the metal within {} mm of y = {} mm (out to its bodies' \
+                 lattice lines) refined along the beam's path",
+                b.refine,
+                b.refine_half_width() * 1e3,
+                b.start[1] * 1e3
+            );
+        }
         println!(
             "  weld answers: the fusion field read by \"{}\" (weld.reading)",
             c.spec.weld.reading.name()

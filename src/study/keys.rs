@@ -33,15 +33,16 @@ fn segments(path: &str) -> Result<Vec<Seg>> {
     Ok(out)
 }
 
-/// The case text with the numeric key at `path` set to `value` (created if its table exists).
 /// Keys whose values are counts (integers in the case file).
-const INTEGER_KEYS: [&str; 4] = [
+const INTEGER_KEYS: [&str; 5] = [
+    "refine",
     "max_iterations",
     "nonlinear_passes",
     "heat_every",
     "image_width",
 ];
 
+/// The case text with the numeric key at `path` set to `value` (created if its table exists).
 pub fn set(text: &str, path: &str, value: f64) -> Result<String> {
     use toml_edit::{DocumentMut, Item, Value};
     let mut doc: DocumentMut = text

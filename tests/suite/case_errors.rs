@@ -222,6 +222,12 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         warning.contains("1.20 spacings") && warning.contains("3.000e-4 m"),
         "{warning}"
     );
+    // The warning names the band that resolves the cone, and with it the warning goes.
+    assert!(warning.contains("beam.refine = 1 at this dx"), "{warning}");
+    let band = check_ok(&["tests/cases/narrow_cone.toml", "--set", "beam.refine=1"]);
+    assert!(!band.contains("warning:"), "{band}");
+    let beam = line_with(&band, "spot radius");
+    assert!(beam.contains("(2.40 spacings)"), "{beam}");
     // `run` warns as it starts, and its report and summary.json carry the radius and warning.
     let out = std::env::temp_dir().join("ebweld_narrow_cone_warning");
     let o = Command::new(env!("CARGO_BIN_EXE_ebweld"))
@@ -266,4 +272,47 @@ fn check_warns_when_the_cone_is_too_narrow_for_its_spacing() {
         "numerics.dx=0.000500000002",
     ]);
     assert!(!text.contains("warning:"), "{text}");
+}
+
+/// `beam.refine` cuts the plates along their own lattice lines as a case that cuts them by hand
+/// does: the narrow cone with a band 1 mm either side of the joint has, particle for particle and
+/// level for level, the lattice of tests/cases/narrow_cone_refined.toml (so the same weld: the
+/// narrow cone's refined test in weld_cases runs the key).
+#[test]
+fn the_beams_refined_band_is_the_hand_cut_plates_particle_for_particle() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let read = |f: &str| std::fs::read_to_string(root.join(f)).unwrap();
+    let mut text = read("tests/cases/narrow_cone.toml");
+    text = ebweld::study::keys::set(&text, "beam.refine", 1.0).unwrap();
+    text = ebweld::study::keys::set(&text, "beam.refine_half_width", 0.001).unwrap();
+    let band = ebweld::case::from_str(&text, "narrow_cone.toml + beam.refine").unwrap();
+    let hand = ebweld::case::from_str(
+        &read("tests/cases/narrow_cone_refined.toml"),
+        "narrow_cone_refined.toml",
+    )
+    .unwrap();
+    let lattice = |c: &ebweld::case::Case| -> Vec<([f64; 3], u32)> {
+        c.bodies
+            .iter()
+            .flat_map(|b| b.lattice().map(move |p| (p, b.level)))
+            .collect()
+    };
+    let (a, b) = (lattice(&band), lattice(&hand));
+    assert_eq!(a.len(), b.len());
+    let worst = a
+        .iter()
+        .zip(&b)
+        .map(|((p, la), (q, lb))| {
+            assert_eq!(la, lb);
+            (0..3).map(|k| (p[k] - q[k]).abs()).fold(0.0, f64::max)
+        })
+        .fold(0.0, f64::max);
+    println!(
+        "beam.refine = 1 over 1 mm: {} particles in {} bodies, at most {worst:.1e} m from the \
+         hand-cut plates'",
+        a.len(),
+        band.bodies.len()
+    );
+    assert!(worst < 1e-12, "{worst}");
+    assert_eq!(band.particles(), 3648);
 }

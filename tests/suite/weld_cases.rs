@@ -395,32 +395,42 @@ fn tune_finds_the_power_for_a_target_depth() {
 #[test]
 #[ignore = "known failure: 6.0% apart against the 5% asked (issue 9)"]
 fn narrow_cone_depth_is_the_same_at_dx_and_half_dx() {
-    let rel = narrow_cone_depths_apart("narrow_cone.toml", "narrow cone");
+    let rel = narrow_cone_depths_apart("narrow_cone.toml", &[], "narrow cone");
     assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
 }
 
-/// The narrow cone refined where the pool's tip is (tests/cases/narrow_cone_refined.toml: the
-/// metal within 1 mm of the joint at half the spacing, `refine = 1`): the cone is still 1.2
-/// spacings of numerics.dx at the coarse level, and the depths at dx and dx/2 agree within the
-/// 5% that the uniform lattice misses (the test above, ignored: 6.0%).
+/// The narrow cone refined where the pool's tip is: the metal within 1 mm of the joint at half
+/// the spacing (`beam.refine = 1`, `beam.refine_half_width = 0.001`: the lattice of
+/// tests/cases/narrow_cone_refined.toml, which cuts the plates by hand; case_errors checks that
+/// they are the same). The cone is still 1.2 spacings of numerics.dx at the coarse level (2.4 of
+/// the band's), and the depths at dx and dx/2 agree within the 5% that the uniform lattice
+/// misses (the test above, ignored: 6.0%).
 #[test]
 fn narrow_cone_refined_along_the_joint_has_the_same_depth_at_dx_and_half_dx() {
     let rel = narrow_cone_depths_apart(
-        "narrow_cone_refined.toml",
+        "narrow_cone.toml",
+        &[("beam.refine", 1.0), ("beam.refine_half_width", 0.001)],
         "narrow cone refined along the joint",
     );
     assert!(rel <= 0.05, "depths differ by {:.1}%", rel * 100.0);
 }
 
-/// Runs tests/cases/`file` at dx = 0.5 and 0.25 mm, prints each level's answers and cost, and
-/// returns how far apart the two depths are (relative).
-fn narrow_cone_depths_apart(file: &str, label: &str) -> f64 {
+/// Runs tests/cases/`file` with the keys `sets` at dx = 0.5 and 0.25 mm, prints each level's
+/// answers and cost, and returns how far apart the two depths are (relative).
+fn narrow_cone_depths_apart(file: &str, sets: &[(&str, f64)], label: &str) -> f64 {
     let gpu = common::gpu();
-    let text = std::fs::read_to_string(root().join("tests/cases").join(file)).unwrap();
+    let mut text = std::fs::read_to_string(root().join("tests/cases").join(file)).unwrap();
+    for (key, value) in sets {
+        text = ebweld::study::keys::set(&text, key, *value).unwrap();
+    }
     let mut depths = Vec::new();
     for dx in [0.0005, 0.00025] {
         let t = ebweld::study::keys::set(&text, "numerics.dx", dx).unwrap();
-        let stem = file.trim_end_matches(".toml");
+        let stem = format!(
+            "{}{}",
+            file.trim_end_matches(".toml"),
+            if sets.is_empty() { "" } else { "_band" }
+        );
         let out = out_dir(&format!("{stem}_{}", (dx * 1e6) as u64));
         let p = ebweld::study::run_point(&gpu, &t, file, &[], &[], &out).unwrap();
         println!(
