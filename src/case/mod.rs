@@ -5,6 +5,7 @@ pub mod material;
 mod refine_band;
 mod resolved;
 pub mod spec;
+mod spec_beam;
 mod spec_flow;
 pub mod steps;
 mod validate;

@@ -150,8 +150,13 @@ impl Case {
     }
     /// The nominal spacing under the beam (m): see [`Case::cone_radius_spacings`].
     pub fn beam_dx(&self) -> f64 {
+        self.dx() * level_scale(self.beam_level())
+    }
+    /// The refinement level under the beam: the finest body at the surface whose y-range holds
+    /// the beam's axis, else 0.
+    fn beam_level(&self) -> u32 {
         let Some(b) = self.beam() else {
-            return self.dx();
+            return 0;
         };
         let top = b.surface_z.unwrap_or_else(|| self.top());
         let y = b.start[1];
@@ -161,11 +166,7 @@ impl Case {
             .filter(|body| body.min[1] <= y && y <= body.max[1])
             .map(|body| body.level)
             .max()
-            .map_or(self.dx(), |level| self.dx() * level_scale(level))
-    }
-    /// The refinement level under the beam (see [`Case::beam_dx`]).
-    fn beam_level(&self) -> u32 {
-        (self.dx() / self.beam_dx()).log2().round() as u32
+            .unwrap_or(0)
     }
     /// A warning when the cone is too narrow for its spacing to resolve the penetration depth
     /// (under [`RESOLVED_CONE_SPACINGS`]), with what to do; None otherwise.

@@ -184,17 +184,25 @@ fn check_beam(c: &mut Checker, b: &spec::Beam, dx: f64) {
     }
 }
 
+/// Whether a `refine` key is within [`spec::MAX_REFINE`] levels; a failure naming `key` if not.
+fn refine_within_limit(c: &mut Checker, key: &str, refine: u32) -> bool {
+    if refine > spec::MAX_REFINE {
+        c.fail(
+            key,
+            format!("at most {} levels, got {refine}", spec::MAX_REFINE),
+        );
+        return false;
+    }
+    true
+}
+
 /// `beam.refine`: the bodies with the band along the beam's path cut out and refined
 /// (refine_band.rs).
 fn refine_along_beam(c: &mut Checker, b: &spec::Beam, bodies: Vec<Body>) -> Vec<Body> {
     if b.refine == 0 {
         return bodies;
     }
-    if b.refine > spec::MAX_REFINE {
-        c.fail(
-            "beam.refine",
-            format!("at most {} levels, got {}", spec::MAX_REFINE, b.refine),
-        );
+    if !refine_within_limit(c, "beam.refine", b.refine) {
         return bodies;
     }
     let w = b.refine_half_width();
@@ -276,12 +284,7 @@ fn resolve_bodies(
         if domain_ok {
             within_domain(c, &key, b, d);
         }
-        if b.refine > spec::MAX_REFINE {
-            c.fail(
-                format!("{key}.refine"),
-                format!("at most {} levels, got {}", spec::MAX_REFINE, b.refine),
-            );
-        }
+        refine_within_limit(c, &format!("{key}.refine"), b.refine);
         let level = b.refine.min(spec::MAX_REFINE);
         let body_dx = n.dx * super::resolved::level_scale(level);
         let (counts, spacing) = lattice(c, &key, b, body_dx, dx_ok);
